@@ -25,6 +25,11 @@ char *fuzz_text(const uint8_t *data, size_t size);
  * paths. */
 void fuzz_absolute_args(int argc, char **argv);
 
+/* Makes a temporary folder (under $TMPDIR, else /tmp) and works in it: the current folder,
+ * $TMPDIR and $HOME name it, $PATH finds no gnuplot. The folder and the files in it are
+ * removed at exit. Returns its path; aborts when it cannot be made. */
+const char *fuzz_workdir(void);
+
 /* Aborts with a message on stderr when cond is false: a broken property of the target. */
 #define FUZZ_CHECK(cond, what)                                                               \
     do {                                                                                     \

@@ -30,7 +30,6 @@
 
 #define MAX_CMDS 5
 
-static char dir[4096]; /* the temporary folder the target works in */
 
 /* The commands a command line may start with, and whether each is an edit. */
 static const struct {
@@ -139,26 +138,10 @@ static void empty_dir(void)
     closedir(d);
 }
 
-/* Removes the folder and what is in it (at exit). */
-static void remove_dir(void)
-{
-    if (chdir(dir) == 0)
-        empty_dir();
-    if (chdir("/") == 0)
-        rmdir(dir);
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     fuzz_absolute_args(*argc, *argv);
-    const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/splane-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(dir) || chdir(dir))
-        abort();
-    atexit(remove_dir);
-    setenv("PATH", "/nonexistent-splane-fuzz", 1); /* no gnuplot to start */
-    setenv("TMPDIR", dir, 1);
-    setenv("HOME", dir, 1);
+    fuzz_workdir();
     return 0;
 }
 

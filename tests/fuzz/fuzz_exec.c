@@ -28,7 +28,6 @@
 #define MAX_FILES 64
 
 /* The temporary folder and the files it started with (restored after each input). */
-static char dir[4096];
 static struct pristine {
     char name[256];   /* file name in dir */
     char *data;       /* its content */
@@ -76,40 +75,15 @@ static void take_folder(const char *sub)
     closedir(d);
 }
 
-/* Removes dir and what is in it (at exit). */
-static void remove_dir(void)
-{
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *de;
-        char path[8192];
-        while ((de = readdir(d)))
-            if (strcmp(de->d_name, ".") && strcmp(de->d_name, "..")) {
-                snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
-                unlink(path);
-            }
-        closedir(d);
-    }
-    if (chdir("/") == 0)
-        rmdir(dir);
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     fuzz_absolute_args(*argc, *argv);
-    const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/splane-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(dir) || chdir(dir))
-        abort();
+    fuzz_workdir();
     take_folder("vehicles");
     take_folder("tests/data");
     take_folder("tests/data/bad");
     for (int k = 0; k < nfiles; k++)
         put_file(k);
-    atexit(remove_dir);
-    setenv("PATH", "/nonexistent-splane-fuzz", 1); /* no gnuplot to start */
-    setenv("TMPDIR", dir, 1);
-    setenv("HOME", dir, 1);
     return 0;
 }
 

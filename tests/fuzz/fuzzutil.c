@@ -3,6 +3,7 @@
 
 #include "fuzz.h"
 
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,4 +42,35 @@ void fuzz_absolute_args(int argc, char **argv)
         sprintf(a, "%s/%s", cwd, argv[i]);
         argv[i] = a; /* kept for the life of the process */
     }
+}
+
+static char workdir[4096];
+
+/* Removes workdir's files, then workdir (at exit). */
+static void remove_workdir(void)
+{
+    if (chdir(workdir) == 0) {
+        DIR *d = opendir(".");
+        struct dirent *de;
+        while (d && (de = readdir(d)))
+            if (strcmp(de->d_name, ".") && strcmp(de->d_name, ".."))
+                unlink(de->d_name);
+        if (d)
+            closedir(d);
+    }
+    if (chdir("/") == 0)
+        rmdir(workdir);
+}
+
+const char *fuzz_workdir(void)
+{
+    const char *tmp = getenv("TMPDIR");
+    snprintf(workdir, sizeof workdir, "%s/splane-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(workdir) || chdir(workdir))
+        abort();
+    atexit(remove_workdir);
+    setenv("PATH", "/nonexistent-splane-fuzz", 1); /* no gnuplot to start */
+    setenv("TMPDIR", workdir, 1);
+    setenv("HOME", workdir, 1);
+    return workdir;
 }
