@@ -1209,7 +1209,8 @@ static int nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nl_case *nc
         free(err);
         return -1;
     }
-    if (lin_trim(&nc->rm, &nc->ts, turn, beta, &nc->tr, &err)) {
+    if (trim_solve(&nc->rm, &(struct trim_request){.at = nc->ts, .turn = turn, .beta = beta},
+                   &nc->tr, &err)) {
         cmd_fail(c, "%s: no trim at its flight condition, so no nonlinear response: %s",
                  v->name, err);
         free(err);

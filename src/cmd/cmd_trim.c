@@ -89,16 +89,19 @@ static int extrapolated(struct cmd_ctx *c, struct res *r, const struct rigid_mod
 }
 
 /* The trim condition of 'trim' and 'linearize': the vehicle's ([flight] V, [trim] h, gamma,
- * turn; lin_condition) with the settings "[V SPEED] [h ALT] [gamma DEG] [turn RATE | bank
- * DEG]" of argv over it. *turn in deg/s (NAN when a bank is given), *bank in deg (else
- * NAN), *beta in rad (not 0 only in straight flight), *given 1 when turn or bank was
- * given. 0, or -1 with c->err. */
-static int condition(struct cmd_ctx *c, const char *usage, struct trim_spec *sp, double *turn,
-                     double *bank, double *beta, int *given)
+ * beta, turn; lin_condition) with the settings "[V SPEED] [h ALT] [gamma DEG] [beta DEG]
+ * [turn RATE | bank DEG]" of argv over it, as the request *rq of trim_solve: TRIM_BANK when
+ * a bank is given, else TRIM_AUTO (the vehicle's rule: a turn where the rate is not 0, a
+ * sideslip where beta is not, else straight); *turn_given 1 when a turn rate was given.
+ * 0, or -1 with c->err (trim_kind's when a turn has a sideslip). */
+static int condition(struct cmd_ctx *c, const char *usage, struct trim_request *rq,
+                     int *turn_given)
 {
     const struct vehicle *v = c->s->veh;
-    lin_condition(v, sp, turn, beta);
-    *turn *= DEG, *bank = NAN, *given = 0;
+    memset(rq, 0, sizeof *rq);
+    lin_condition(v, &rq->at, &rq->turn, &rq->beta);
+    rq->kind = TRIM_AUTO;
+    *turn_given = 0;
     int nturn = 0;
     if (c->argc % 2)
         return cmd_fail(c, "usage: %s", usage);
@@ -108,58 +111,58 @@ static int condition(struct cmd_ctx *c, const char *usage, struct trim_spec *sp,
         if (number(c, k, c->argv[i + 1], &x))
             return -1;
         if (strcmp(k, "V") == 0 || strcmp(k, "v") == 0) /* v: templates spell literals lower case */
-            sp->V = x;
+            rq->at.V = x;
         else if (strcmp(k, "h") == 0)
-            sp->h = x;
+            rq->at.h = x;
         else if (strcmp(k, "gamma") == 0)
-            sp->gamma = x / DEG;
+            rq->at.gamma = x / DEG;
         else if (strcmp(k, "beta") == 0)
-            *beta = x / DEG;
+            rq->beta = x / DEG;
         else if (strcmp(k, "turn") == 0)
-            *turn = x, *given = 1, nturn++;
+            rq->turn = x / DEG, *turn_given = 1, nturn++;
         else if (strcmp(k, "bank") == 0)
-            *bank = x, *given = 1, nturn++;
+            rq->bank = x / DEG, rq->kind = TRIM_BANK, nturn++;
         else
             return cmd_fail(c, "unknown setting '%s' (V, h, gamma, beta, turn or bank)", k);
     }
     if (nturn > 1)
         return cmd_fail(c, "turn and bank are alternatives: give the turn rate or the bank");
-    if (!isnan(*bank))
-        *turn = NAN;
-    if (*beta != 0 && (!isnan(*bank) || *turn != 0))
-        return cmd_fail(c, "a coordinated turn has the sideslip its side force needs: the "
-                           "sideslip must be 0 in a turn");
+    enum trim_kind kind = TRIM_AUTO;
+    char *err = NULL;
+    if (trim_kind(rq, &kind, &err)) {
+        cmd_fail(c, "%s", err);
+        free(err);
+        return -1;
+    }
     return 0;
 }
 
 int cmd_trim(struct cmd_ctx *c)
 {
     const struct vehicle *v = c->s->veh;
-    struct trim_spec sp;
-    double turn, bank, beta; /* deg/s, deg (NAN: not that one); rad */
-    int given;
-    if (condition(c, "trim [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]", &sp,
-                  &turn, &bank, &beta, &given))
+    struct trim_request rq;
+    int turn_given;
+    if (condition(c, "trim [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]", &rq,
+                  &turn_given))
         return -1;
-    if ((!given || beta != 0) && turn == 0)
-        turn = NAN; /* straight flight (or a sideslip), its own report */
+    if (turn_given && rq.turn == 0 && rq.beta == 0)
+        rq.kind = TRIM_TURN; /* 'trim turn 0': the six equations and the turn's report */
+    enum trim_kind kind = TRIM_AUTO;
     struct rigid_model rm;
     struct trim_result tr;
     char *err = NULL;
-    if (rigid_from_vehicle(v, &rm, &err) ||
-        (!isnan(turn)   ? trim_turn(&rm, &sp, turn / DEG, &tr, &err)
-         : !isnan(bank) ? trim_bank(&rm, &sp, bank / DEG, &tr, &err)
-         : beta != 0    ? trim_sideslip(&rm, &sp, beta, &tr, &err)
-                        : trim_straight(&rm, &sp, &tr, &err))) {
+    if (rigid_from_vehicle(v, &rm, &err) || trim_kind(&rq, &kind, &err) ||
+        trim_solve(&rm, &rq, &tr, &err)) {
         cmd_fail(c, "%s", err);
         free(err);
         return -1;
     }
-    if (!isnan(turn))
-        return turn_result(c, &rm, &sp, turn / DEG, &tr);
-    if (!isnan(bank))
+    const struct trim_spec sp = rq.at;
+    if (kind == TRIM_TURN)
+        return turn_result(c, &rm, &sp, rq.turn, &tr);
+    if (kind == TRIM_BANK)
         return turn_result(c, &rm, &sp, tr.xdot[RB_PSI], &tr);
-    if (beta != 0) /* a steady sideslip: banked, beta, dA, dR not 0 */
+    if (kind == TRIM_SIDESLIP) /* a steady sideslip: banked, beta, dA, dR not 0 */
         return turn_result(c, &rm, &sp, 0, &tr);
     const char *lu = rm.us ? "ft" : "m", *vu = rm.us ? "ft/s" : "m/s", *fu = rm.us ? "lbf" : "N";
     struct res *r = c->result = res_rec();
@@ -403,18 +406,16 @@ int cmd_linearize(struct cmd_ctx *c)
 {
     const struct vehicle *v = c->s->veh;
     static const char usage[] = "linearize [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]";
-    struct trim_spec sp;
-    double turn, bank, beta;
-    int given;
-    if (condition(c, usage, &sp, &turn, &bank, &beta, &given))
+    struct trim_request rq;
+    int turn_given;
+    if (condition(c, usage, &rq, &turn_given))
         return -1;
+    const struct trim_spec sp = rq.at;
     struct rigid_model rm;
     struct trim_result tr;
     static struct lin_result lin;
     char *err = NULL;
-    if (rigid_from_vehicle(v, &rm, &err) ||
-        (!isnan(bank) ? trim_bank(&rm, &sp, bank / DEG, &tr, &err)
-                      : lin_trim(&rm, &sp, turn / DEG, beta, &tr, &err)) ||
+    if (rigid_from_vehicle(v, &rm, &err) || trim_solve(&rm, &rq, &tr, &err) ||
         linearize(&rm, tr.x, tr.u, &lin, &err)) {
         cmd_fail(c, "%s", err);
         free(err);

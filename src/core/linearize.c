@@ -316,8 +316,6 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
     return 0;
 }
 
-/* The trim spec and turn rate (rad/s) of the vehicle's flight condition: [flight] V,
- * [trim] h, gamma, beta and turn (doc/theory.md §7). */
 int lin_alt_gap(const struct model *lon, const struct model *lon6, struct lin_alt_gap *out,
                 char **err)
 {
@@ -368,6 +366,8 @@ int lin_alt_gap(const struct model *lon, const struct model *lon6, struct lin_al
     return 0;
 }
 
+/* The trim spec and turn rate (rad/s) of the vehicle's flight condition: [flight] V,
+ * [trim] h, gamma, beta and turn (doc/theory.md §7). */
 void lin_condition(const struct vehicle *v, struct trim_spec *sp, double *turn, double *beta)
 {
     sp->V = vehicle_get(v, P_V);
@@ -375,17 +375,6 @@ void lin_condition(const struct vehicle *v, struct trim_spec *sp, double *turn, 
     sp->gamma = vehicle_get(v, P_TRIM_GAMMA) * M_PI / 180;
     *beta = vehicle_get(v, P_TRIM_BETA) * M_PI / 180;
     *turn = vehicle_get(v, P_TRIM_TURN) * M_PI / 180;
-}
-
-int lin_trim(const struct rigid_model *rm, const struct trim_spec *sp, double turn,
-             double beta, struct trim_result *tr, char **err)
-{
-    if (turn != 0 && beta != 0)
-        return err_set(err, "a coordinated turn has the sideslip its side force needs: the "
-                            "sideslip must be 0 in a turn");
-    return turn != 0   ? trim_turn(rm, sp, turn, tr, err)
-           : beta != 0 ? trim_sideslip(rm, sp, beta, tr, err)
-                       : trim_straight(rm, sp, tr, err);
 }
 
 /* The linearization about the trim at the vehicle's flight condition (lin_condition: the
@@ -405,7 +394,8 @@ static int lin_at_reference(struct analysis_ctx *cx, const struct rigid_model *r
     struct trim_spec sp;
     lin_condition(cx->v, &sp, &turn, &beta);
     char *e = NULL;
-    if (lin_trim(rm, &sp, turn, beta, &tr, &e) || linearize(rm, tr.x, tr.u, cx->lin, &e)) {
+    struct trim_request rq = {.at = sp, .turn = turn, .beta = beta};
+    if (trim_solve(rm, &rq, &tr, &e) || linearize(rm, tr.x, tr.u, cx->lin, &e)) {
         free(cx->lin);
         cx->lin = NULL;
         if (e && strcmp(e, "out of memory") == 0) {
@@ -486,7 +476,8 @@ int analysis_lin_deferrable(struct analysis_ctx *cx, unsigned *avail)
     double turn, beta, xd[RB_NX];
     struct rigid_air air;
     lin_condition(v, &sp, &turn, &beta);
-    if (lin_trim(&rm, &sp, turn, beta, &tr, &e)) {
+    if (trim_solve(&rm, &(struct trim_request){.at = sp, .turn = turn, .beta = beta}, &tr,
+                   &e)) {
         free(e);
         return 0;
     }

@@ -45,14 +45,9 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
 
 /* The vehicle's flight condition, the point its linearized models are taken about: *sp
  * from [flight] V and [trim] h, gamma (rad), *turn the [trim] turn rate in rad/s, *beta
- * its sideslip in rad. */
+ * its sideslip in rad: the request {.at = *sp, .turn = *turn, .beta = *beta} of trim_solve
+ * (core/trim.h). */
 void lin_condition(const struct vehicle *v, struct trim_spec *sp, double *turn, double *beta);
-
-/* The trim at sp: trim_turn at the turn rate turn (rad/s) when it is not 0, trim_sideslip
- * at the sideslip beta (rad) when that is not, else trim_straight; both not 0 is an error
- * (a coordinated turn has the sideslip its side force needs). Returns theirs. */
-int lin_trim(const struct rigid_model *rm, const struct trim_spec *sp, double turn,
-             double beta, struct trim_result *tr, char **err);
 
 /* What the 4th-order lon (stability axes [u w q theta], the altitude held at the trim's)
  * leaves out that lon6 (body axes, with h) keeps: the altitude's effect on u', w', q' where

@@ -1,6 +1,8 @@
-/* trim.c - steady straight flight (trim.h): three equations, three unknowns, GSL hybrids.
- * Stevens & Lewis §3.6 (steady-state flight; trim as minimization of the accelerations);
- * the seed, "Nominal and Actual Flight Paths". */
+/* trim.c - steady flight (trim.h): straight flight from three equations in three unknowns,
+ * the coordinated turn and the steady sideslip from the six force and moment equations
+ * (one set of constraints, six_state), GSL hybrids; trim_solve picks which. Stevens & Lewis
+ * §3.6 (steady-state flight; trim as minimization of the accelerations); the seed,
+ * "Nominal and Actual Flight Paths". */
 #include "config.h"
 
 #include "core/trim.h"
@@ -407,52 +409,75 @@ static int trim_verdict(int rc, char *why, double good, const char *unit, num_ro
     return 0;
 }
 
-struct turn_ctx {
+/* ---- the six equations: the steady coordinated turn and the steady straight sideslip --- */
+
+struct six_ctx {
     const struct rigid_model *rm;
     const struct trim_spec *sp;
-    double psidot;     /* the turn rate of this step (continuation) */
-    double W;
+    int turn;     /* 1: a coordinated turn, z[1] the sideslip; 0: a sideslip, z[1] the bank */
+    double param; /* this step's turn rate (rad/s) or sideslip (rad) (continuation) */
+    double W;     /* weight m g: the thrust unknown is dT/W */
     double x[RB_NX], u[RB_NU], xd[RB_NX];
     struct rigid_air air;
 };
 
-/* The state and inputs of z = [alpha, beta, dE, dA, dR, dT/W] (Stevens & Lewis, 2nd ed.,
- * §3.6): u = V cos(alpha) cos(beta), v = V sin(beta), w = V sin(alpha) cos(beta); the bank
- * from the turn-coordination constraint with G = psidot V/g,
+/* The bank of a coordinated turn at alpha al, sideslip be and flight-path angle gamma
+ * (sg = sin(gamma)), from Stevens & Lewis's turn-coordination constraint (2nd ed., §3.6)
+ * with G = psidot V/g,
  *   tan(phi) = G cos(beta)/cos(alpha) ((a - b^2) + b tan(alpha) sqrt(c (1 - b^2) + G^2
  *              sin^2(beta))) / (a^2 - b^2 (1 + c tan^2(alpha))),
- *   a = 1 - G tan(alpha) sin(beta), b = sin(gamma)/cos(beta), c = 1 + G^2 cos^2(beta);
- * the pitch attitude from the rate-of-climb constraint,
- *   tan(theta) = (a b + sin(gamma) sqrt(a^2 - sin^2(gamma) + b^2)) / (a^2 - sin^2(gamma)),
- *   a = cos(alpha) cos(beta), b = sin(phi) sin(beta) + cos(phi) sin(alpha) cos(beta);
- * the body rates of a constant psidot with phi' = theta' = 0 (the Euler-angle rates of
- * rigid.c inverted): p = -psidot sin(theta), q = psidot sin(phi) cos(theta),
- * r = psidot cos(phi) cos(theta). -1 where the constraints have no solution. */
-static int turn_state(struct turn_ctx *c, const double *z)
+ *   a = 1 - G tan(alpha) sin(beta), b = sin(gamma)/cos(beta), c = 1 + G^2 cos^2(beta).
+ * 0 with *phi, or -1 where the constraint has no solution. */
+static int coordinated_bank(double al, double be, double G, double sg, double *phi)
 {
-    double al = z[0], be = z[1], V = c->sp->V, gam = c->sp->gamma, pd = c->psidot;
-    if (!(fabs(al) < M_PI / 2) || !(fabs(be) < M_PI / 2))
-        return -1;
-    double G = pd * V / c->rm->g, ta = tan(al), sb = sin(be), cb = cos(be), sg = sin(gam);
+    double ta = tan(al), sb = sin(be), cb = cos(be);
     double a = 1 - G * ta * sb, b = sg / cb, cc = 1 + G * G * cb * cb;
     double rad = cc * (1 - b * b) + G * G * sb * sb, den = a * a - b * b * (1 + cc * ta * ta);
     if (!(rad >= 0) || !(den > 0))
         return -1;
-    double phi = atan(G * cb / cos(al) * ((a - b * b) + b * ta * sqrt(rad)) / den);
-    double sph = sin(phi), cph = cos(phi);
-    double a2 = cos(al) * cb, b2 = sph * sb + cph * sin(al) * cb;
+    *phi = atan(G * cb / cos(al) * ((a - b * b) + b * ta * sqrt(rad)) / den);
+    return 0;
+}
+
+/* The state and inputs of z (Stevens & Lewis, 2nd ed., §3.6; doc/theory.md §7): in a turn
+ * z = [alpha, beta, dE, dA, dR, dT/W] at the turn rate c->param, the bank from the
+ * turn-coordination constraint (coordinated_bank); in a sideslip z = [alpha, phi, dE, dA,
+ * dR, dT/W] at the sideslip c->param, the body rates 0. Both: u = V cos(alpha) cos(beta),
+ * v = V sin(beta), w = V sin(alpha) cos(beta); the pitch attitude from the rate-of-climb
+ * constraint,
+ *   tan(theta) = (a b + sin(gamma) sqrt(a^2 - sin^2(gamma) + b^2)) / (a^2 - sin^2(gamma)),
+ *   a = cos(alpha) cos(beta), b = sin(phi) sin(beta) + cos(phi) sin(alpha) cos(beta);
+ * in a turn the body rates of a constant psidot with phi' = theta' = 0 (the Euler-angle
+ * rates of rigid.c inverted): p = -psidot sin(theta), q = psidot sin(phi) cos(theta),
+ * r = psidot cos(phi) cos(theta). -1 where the constraints have no solution. */
+static int six_state(struct six_ctx *c, const double *z)
+{
+    double al = z[0], be, phi = 0, V = c->sp->V, sg = sin(c->sp->gamma), pd = 0;
+    if (c->turn) {
+        be = z[1], pd = c->param;
+        if (!(fabs(al) < M_PI / 2) || !(fabs(be) < M_PI / 2) ||
+            coordinated_bank(al, be, pd * V / c->rm->g, sg, &phi))
+            return -1;
+    } else {
+        be = c->param, phi = z[1];
+        if (!(fabs(al) < M_PI / 2) || !(fabs(phi) < M_PI / 2) || !(fabs(be) < M_PI / 2))
+            return -1;
+    }
+    double a2 = cos(al) * cos(be), b2 = sin(phi) * sin(be) + cos(phi) * sin(al) * cos(be);
     double rad2 = a2 * a2 - sg * sg + b2 * b2, den2 = a2 * a2 - sg * sg;
     if (!(rad2 >= 0) || !(den2 > 0))
         return -1;
     double th = atan((a2 * b2 + sg * sqrt(rad2)) / den2);
     memset(c->x, 0, sizeof c->x);
     memset(c->u, 0, sizeof c->u);
-    c->x[RB_U] = V * cos(al) * cb;
-    c->x[RB_V] = V * sb;
-    c->x[RB_W] = V * sin(al) * cb;
-    c->x[RB_P] = -pd * sin(th);
-    c->x[RB_Q] = pd * sph * cos(th);
-    c->x[RB_R] = pd * cph * cos(th);
+    c->x[RB_U] = V * cos(al) * cos(be);
+    c->x[RB_V] = V * sin(be);
+    c->x[RB_W] = V * sin(al) * cos(be);
+    if (c->turn) {
+        c->x[RB_P] = -pd * sin(th);
+        c->x[RB_Q] = pd * sin(phi) * cos(th);
+        c->x[RB_R] = pd * cos(phi) * cos(th);
+    }
     c->x[RB_PHI] = phi;
     c->x[RB_THETA] = th;
     c->x[RB_H] = c->sp->h;
@@ -465,10 +490,10 @@ static int turn_state(struct turn_ctx *c, const double *z)
 }
 
 /* Residuals scaled to comparable sizes: u'/g, v'/g, w'/g, p' b/g, q' cbar/g, r' b/g. */
-static int turn_eqs(const double *z, double *f, void *ctx)
+static int six_eqs(const double *z, double *f, void *ctx)
 {
-    struct turn_ctx *c = ctx;
-    if (turn_state(c, z) || rigid_deriv(c->rm, c->x, c->u, c->xd, &c->air))
+    struct six_ctx *c = ctx;
+    if (six_state(c, z) || rigid_deriv(c->rm, c->x, c->u, c->xd, &c->air))
         return -1;
     double g = c->rm->g, b = c->rm->b, cb = c->rm->cbar;
     f[0] = c->xd[RB_U] / g;
@@ -488,22 +513,31 @@ static const char *const TURN_EQ[6] = {
     "the pitching moment equation (q' = 0: elevator)",
     "the yawing moment equation (r' = 0: rudder)"};
 
-int trim_turn(const struct rigid_model *rm, const struct trim_spec *sp, double psidot,
-              struct trim_result *out, char **err)
+static const char *const SLIP_EQ[6] = {
+    "the axial force equation (u' = 0: thrust against drag)",
+    "the side force equation (v' = 0: the bank against the sideslip's side force)",
+    "the normal force equation (w' = 0: lift against weight)",
+    "the rolling moment equation (p' = 0: aileron against the dihedral effect)",
+    "the pitching moment equation (q' = 0: elevator)",
+    "the yawing moment equation (r' = 0: rudder against the weathercock stability)"};
+
+/* The trim of the six equations (turn 1: at the turn rate param, rad/s; 0: at the sideslip
+ * param, rad), continued in param from the straight trim (trim_continue). The straight
+ * trim's error is this one's, but for a turn at a rate not 0 at a sane condition, which
+ * starts from alpha0 instead. Returns 0 with *out, or -1 with *err (trim_verdict). */
+static int trim_six(const struct rigid_model *rm, const struct trim_spec *sp, int turn,
+                    double param, struct trim_result *out, char **err)
 {
     const char *ul = rm->us ? "ft/s" : "m/s";
     const double R2D = 180 / M_PI;
-    if (!isfinite(psidot))
-        return err_set(err, "the turn rate must be finite");
     struct trim_result s0;
     char *e0 = NULL;
-    /* the first guess: the straight trim (an error there is the turn's when it has no
-     * other guess) */
+    /* the first guess: the straight trim */
     double z0[6] = {rm->alpha0, 0, 0, 0, 0, rm->engine ? 0.3 : 0.1};
     if (trim_straight(rm, sp, &s0, &e0) == 0) {
         z0[0] = s0.alpha, z0[2] = s0.u[RB_DE];
         z0[5] = rm->engine ? s0.u[RB_DT] : s0.u[RB_DT] / (rm->m * rm->g);
-    } else if (psidot == 0 || (e0 && strstr(e0, "out of memory")) || !(sp->V > 0) ||
+    } else if (!turn || param == 0 || (e0 && strstr(e0, "out of memory")) || !(sp->V > 0) ||
                !isfinite(sp->V) || !isfinite(sp->h) || !(fabs(sp->gamma) < M_PI / 2)) {
         if (err)
             *err = e0;
@@ -512,26 +546,27 @@ int trim_turn(const struct rigid_model *rm, const struct trim_spec *sp, double p
         return -1;
     }
     free(e0);
-    struct turn_ctx c = {.rm = rm, .sp = sp, .W = rm->m * rm->g};
+    struct six_ctx c = {.rm = rm, .sp = sp, .turn = turn, .W = rm->m * rm->g};
     double z[6], good = 0;
     struct num_root_report rep = {0};
     char *why = NULL;
-    /* continuation in the turn rate from straight flight */
-    int rc = trim_continue(turn_eqs, &c, &c.psidot, psidot, z0, z, &rep, &good, &why);
+    int rc = trim_continue(six_eqs, &c, &c.param, param, z0, z, &rep, &good, &why);
     char at[96];
-    snprintf(at, sizeof at, "V = %g %s, turn rate %g deg/s", sp->V, ul, psidot * R2D);
-    if (trim_verdict(rc, why, good, "deg/s", turn_eqs, &c, &c.air, z, rm, "coordinated turn",
-                     at, TURN_EQ, err))
+    snprintf(at, sizeof at, turn ? "V = %g %s, turn rate %g deg/s" : "V = %g %s, sideslip %g deg",
+             sp->V, ul, param * R2D);
+    if (trim_verdict(rc, why, good, turn ? "deg/s" : "deg", six_eqs, &c, &c.air, z, rm,
+                     turn ? "coordinated turn" : "steady sideslip", at, turn ? TURN_EQ : SLIP_EQ,
+                     err))
         return -1;
     memset(out, 0, sizeof *out);
-    c.psidot = psidot;
-    turn_state(&c, z);
+    c.param = param;
+    six_state(&c, z);
     rigid_deriv(rm, c.x, c.u, c.xd, &c.air);
     memcpy(out->x, c.x, sizeof c.x);
     memcpy(out->u, c.u, sizeof c.u);
     memcpy(out->xdot, c.xd, sizeof c.xd);
     out->alpha = z[0];
-    out->beta = z[1];
+    out->beta = turn ? z[1] : param;
     out->theta = c.x[RB_THETA];
     out->phi = c.x[RB_PHI];
     out->residual = rep.resnorm;
@@ -539,6 +574,22 @@ int trim_turn(const struct rigid_model *rm, const struct trim_spec *sp, double p
     out->air = c.air;
     out->n = hypot(hypot(c.air.F[0], c.air.F[1]), c.air.F[2]) / c.W;
     return 0;
+}
+
+int trim_turn(const struct rigid_model *rm, const struct trim_spec *sp, double psidot,
+              struct trim_result *out, char **err)
+{
+    if (!isfinite(psidot))
+        return err_set(err, "the turn rate must be finite");
+    return trim_six(rm, sp, 1, psidot, out, err);
+}
+
+int trim_sideslip(const struct rigid_model *rm, const struct trim_spec *sp, double beta,
+                  struct trim_result *out, char **err)
+{
+    if (!(fabs(beta) < M_PI / 2))
+        return err_set(err, "the sideslip must lie strictly between -90 and 90 deg");
+    return trim_six(rm, sp, 0, beta, out, err);
 }
 
 int trim_bank(const struct rigid_model *rm, const struct trim_spec *sp, double phi,
@@ -586,107 +637,30 @@ fail: /* trim_turn's message, said of the bank asked for */
     return r;
 }
 
-/* ---- the steady straight sideslip ---------------------------------------------------- */
+/* ---- the request --------------------------------------------------------------------- */
 
-struct slip_ctx {
-    const struct rigid_model *rm;
-    const struct trim_spec *sp;
-    double beta; /* the sideslip of this step (continuation) */
-    double W;
-    double x[RB_NX], u[RB_NU], xd[RB_NX];
-    struct rigid_air air;
-};
-
-/* The state and inputs of z = [alpha, phi, dE, dA, dR, dT/W] at the sideslip c->beta, the
- * body rates 0 (a steady sideslip, doc/theory.md §7): u = V cos(alpha) cos(beta), v = V
- * sin(beta), w = V sin(alpha) cos(beta), theta from Stevens & Lewis's rate-of-climb
- * constraint (turn_state's, §3.6). -1 where it has no solution. */
-static int slip_state(struct slip_ctx *c, const double *z)
+int trim_kind(const struct trim_request *rq, enum trim_kind *kind, char **err)
 {
-    double al = z[0], ph = z[1], be = c->beta, V = c->sp->V, sg = sin(c->sp->gamma);
-    if (!(fabs(al) < M_PI / 2) || !(fabs(ph) < M_PI / 2) || !(fabs(be) < M_PI / 2))
-        return -1;
-    double a2 = cos(al) * cos(be), b2 = sin(ph) * sin(be) + cos(ph) * sin(al) * cos(be);
-    double rad2 = a2 * a2 - sg * sg + b2 * b2, den2 = a2 * a2 - sg * sg;
-    if (!(rad2 >= 0) || !(den2 > 0))
-        return -1;
-    memset(c->x, 0, sizeof c->x);
-    memset(c->u, 0, sizeof c->u);
-    c->x[RB_U] = V * cos(al) * cos(be);
-    c->x[RB_V] = V * sin(be);
-    c->x[RB_W] = V * sin(al) * cos(be);
-    c->x[RB_PHI] = ph;
-    c->x[RB_THETA] = atan((a2 * b2 + sg * sqrt(rad2)) / den2);
-    c->x[RB_H] = c->sp->h;
-    c->u[RB_DE] = z[2];
-    c->u[RB_DA] = z[3];
-    c->u[RB_DR] = z[4];
-    c->u[RB_DT] = c->rm->engine ? z[5] : z[5] * c->W;
-    rigid_power_settle(c->rm, c->x, c->u); /* a power lag at its equilibrium, pow' = 0 */
+    enum trim_kind k = rq->kind;
+    if (k == TRIM_AUTO)
+        k = rq->turn != 0 ? TRIM_TURN : rq->beta != 0 ? TRIM_SIDESLIP : TRIM_STRAIGHT;
+    if ((k == TRIM_TURN || k == TRIM_BANK) && rq->beta != 0)
+        return err_set(err, "a coordinated turn has the sideslip its side force needs: the "
+                            "sideslip must be 0 in a turn");
+    *kind = k;
     return 0;
 }
 
-/* Residuals as turn_eqs': u'/g, v'/g, w'/g, p' b/g, q' cbar/g, r' b/g. */
-static int slip_eqs(const double *z, double *f, void *ctx)
+int trim_solve(const struct rigid_model *rm, const struct trim_request *rq,
+               struct trim_result *out, char **err)
 {
-    struct slip_ctx *c = ctx;
-    if (slip_state(c, z) || rigid_deriv(c->rm, c->x, c->u, c->xd, &c->air))
+    enum trim_kind k = TRIM_STRAIGHT;
+    if (trim_kind(rq, &k, err))
         return -1;
-    double g = c->rm->g, b = c->rm->b, cb = c->rm->cbar;
-    f[0] = c->xd[RB_U] / g;
-    f[1] = c->xd[RB_V] / g;
-    f[2] = c->xd[RB_W] / g;
-    f[3] = c->xd[RB_P] * b / g;
-    f[4] = c->xd[RB_Q] * cb / g;
-    f[5] = c->xd[RB_R] * b / g;
-    return 0;
-}
-
-static const char *const SLIP_EQ[6] = {
-    "the axial force equation (u' = 0: thrust against drag)",
-    "the side force equation (v' = 0: the bank against the sideslip's side force)",
-    "the normal force equation (w' = 0: lift against weight)",
-    "the rolling moment equation (p' = 0: aileron against the dihedral effect)",
-    "the pitching moment equation (q' = 0: elevator)",
-    "the yawing moment equation (r' = 0: rudder against the weathercock stability)"};
-
-int trim_sideslip(const struct rigid_model *rm, const struct trim_spec *sp, double beta,
-                  struct trim_result *out, char **err)
-{
-    const char *ul = rm->us ? "ft/s" : "m/s";
-    const double R2D = 180 / M_PI;
-    if (!(fabs(beta) < M_PI / 2))
-        return err_set(err, "the sideslip must lie strictly between -90 and 90 deg");
-    struct trim_result s0;
-    if (trim_straight(rm, sp, &s0, err)) /* the first guess; its error is the sideslip's */
-        return -1;
-    double z0[6] = {s0.alpha, 0, s0.u[RB_DE], 0, 0,
-                    rm->engine ? s0.u[RB_DT] : s0.u[RB_DT] / (rm->m * rm->g)};
-    struct slip_ctx c = {.rm = rm, .sp = sp, .W = rm->m * rm->g};
-    double z[6], good = 0;
-    struct num_root_report rep = {0};
-    char *why = NULL;
-    /* continuation in the sideslip from straight flight */
-    int rc = trim_continue(slip_eqs, &c, &c.beta, beta, z0, z, &rep, &good, &why);
-    char at[96];
-    snprintf(at, sizeof at, "V = %g %s, sideslip %g deg", sp->V, ul, beta * R2D);
-    if (trim_verdict(rc, why, good, "deg", slip_eqs, &c, &c.air, z, rm, "steady sideslip", at,
-                     SLIP_EQ, err))
-        return -1;
-    memset(out, 0, sizeof *out);
-    c.beta = beta;
-    slip_state(&c, z);
-    rigid_deriv(rm, c.x, c.u, c.xd, &c.air);
-    memcpy(out->x, c.x, sizeof c.x);
-    memcpy(out->u, c.u, sizeof c.u);
-    memcpy(out->xdot, c.xd, sizeof c.xd);
-    out->alpha = z[0];
-    out->beta = beta;
-    out->theta = c.x[RB_THETA];
-    out->phi = z[1];
-    out->residual = rep.resnorm;
-    out->iters = rep.iters;
-    out->air = c.air;
-    out->n = hypot(hypot(c.air.F[0], c.air.F[1]), c.air.F[2]) / c.W;
-    return 0;
+    switch (k) {
+    case TRIM_SIDESLIP: return trim_sideslip(rm, &rq->at, rq->beta, out, err);
+    case TRIM_TURN: return trim_turn(rm, &rq->at, rq->turn, out, err);
+    case TRIM_BANK: return trim_bank(rm, &rq->at, rq->bank, out, err);
+    default: return trim_straight(rm, &rq->at, out, err);
+    }
 }

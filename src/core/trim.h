@@ -1,6 +1,8 @@
 /* trim.h - steady flight of the nonlinear model (core/rigid.h): straight (level or
  * climbing, wings level, no sideslip), a steady straight sideslip, or the steady
- * coordinated turn, at a given airspeed and altitude. Pure computation. */
+ * coordinated turn (given its rate or its bank), at a given airspeed and altitude; one
+ * request (struct trim_request) and one entry point (trim_solve) for every caller. Pure
+ * computation. */
 #ifndef SPLANE_CORE_TRIM_H
 #define SPLANE_CORE_TRIM_H
 
@@ -69,5 +71,34 @@ int trim_turn(const struct rigid_model *rm, const struct trim_spec *sp, double p
  * with *err (trim_turn's, or no turn rate gives the bank). */
 int trim_bank(const struct rigid_model *rm, const struct trim_spec *sp, double phi,
               struct trim_result *out, char **err);
+
+/* What a caller trims: the kind of steady flight, and its condition. */
+enum trim_kind {
+    TRIM_AUTO,     /* from the values: a turn where turn != 0, a sideslip where beta != 0,
+                    * else straight (the vehicle's [trim] condition) */
+    TRIM_STRAIGHT, /* wings level, no sideslip (trim_straight) */
+    TRIM_SIDESLIP, /* a steady straight sideslip of beta (trim_sideslip) */
+    TRIM_TURN,     /* a coordinated turn at the rate turn (trim_turn; turn 0: straight flight
+                    * through the six equations) */
+    TRIM_BANK      /* the coordinated turn that banks by bank (trim_bank) */
+};
+
+struct trim_request {
+    enum trim_kind kind;
+    struct trim_spec at; /* airspeed, altitude, flight-path angle */
+    double beta;         /* sideslip, rad (TRIM_SIDESLIP, TRIM_AUTO; 0 in a turn) */
+    double turn;         /* turn rate, rad/s, positive a right turn (TRIM_TURN, TRIM_AUTO) */
+    double bank;         /* bank, rad (TRIM_BANK only) */
+};
+
+/* The kind rq asks for (TRIM_AUTO resolved) into *kind. Returns 0, or -1 with *err when it
+ * asks for a turn with a sideslip (a coordinated turn has the sideslip its side force
+ * needs). */
+int trim_kind(const struct trim_request *rq, enum trim_kind *kind, char **err);
+
+/* Trims rm as rq asks (trim_kind): trim_straight, trim_sideslip, trim_turn or trim_bank.
+ * Returns 0 with *out, or -1 with *err (trim_kind's, or the solver's). */
+int trim_solve(const struct rigid_model *rm, const struct trim_request *rq,
+               struct trim_result *out, char **err);
 
 #endif

@@ -5,7 +5,10 @@
  * reason; full12's roots are mirror-symmetric in the turn's direction and tend to the
  * straight-flight roots as the turn rate goes to 0; and an independent check of the turn
  * Jacobian: full12's response against the nonlinear rigid body's for a small perturbation
- * about the turn differs by the second order in the amplitude; the steady sideslip alike. */
+ * about the turn differs by the second order in the amplitude; the steady sideslip alike.
+ * trim_solve (src/core/trim.c): each kind is its solver's trim, bit for bit; the vehicle's
+ * rule (TRIM_AUTO) at its boundaries (turn and beta 0 or not); a turn with a sideslip
+ * refused; the turn at rate 0 and the sideslip of 0 (the same six equations) agree. */
 #define TESTUTIL_VEHICLES
 #include "core/analysis.h"
 #include "core/linearize.h"
@@ -41,7 +44,8 @@ static void lin_turn(const struct vehicle *v, double turn, struct rigid_model *r
     struct trim_spec sp = {vehicle_get(v, P_V), 0, 0};
     char *err = NULL;
     ck_assert_msg(rigid_from_vehicle(v, rm, &err) == 0, "%s", err);
-    ck_assert_msg(lin_trim(rm, &sp, turn * D2R, 0, &t, &err) == 0, "%s", err);
+    struct trim_request rq = {.at = sp, .turn = turn * D2R};
+    ck_assert_msg(trim_solve(rm, &rq, &t, &err) == 0, "%s", err);
     ck_assert_msg(linearize(rm, t.x, t.u, &lin, &err) == 0, "%s", err);
     if (tr)
         *tr = t;
@@ -275,6 +279,80 @@ START_TEST(turn_jacobian_against_nonlinear)
 }
 END_TEST
 
+/* The trims of trim_solve are its solvers' (bit for bit: the same trim_result); TRIM_AUTO,
+ * the vehicle's rule, at its boundaries: turn and beta 0 is straight flight, a turn rate of
+ * 1e-9 rad/s a turn, a sideslip of 1e-9 rad a sideslip, both not 0 refused, as a bank with
+ * a sideslip; the turn at rate 0 and the sideslip of 0 solve the same six equations from
+ * the same guess: the same trim as straight flight's. */
+static int same_trim(const struct trim_result *a, const struct trim_result *b)
+{
+    return !memcmp(a->x, b->x, sizeof a->x) && !memcmp(a->u, b->u, sizeof a->u) &&
+           !memcmp(a->xdot, b->xdot, sizeof a->xdot) && a->alpha == b->alpha &&
+           a->theta == b->theta && a->beta == b->beta && a->phi == b->phi && a->n == b->n &&
+           a->residual == b->residual && a->iters == b->iters && a->air.CL == b->air.CL &&
+           a->air.CD == b->air.CD && a->air.thrust == b->air.thrust;
+}
+
+START_TEST(trim_solve_one_entry)
+{
+    static const char *const files[2] = {"tests/data/coef6.veh", "vehicles/f16.veh"};
+    for (int f = 0; f < 2; f++) {
+        struct vehicle *v = load_only(files[f]);
+        struct rigid_model rm;
+        char *err = NULL;
+        ck_assert_msg(rigid_from_vehicle(v, &rm, &err) == 0, "%s", err);
+        struct trim_spec sp = {vehicle_get(v, P_V), 0, 0};
+        struct trim_result a, b;
+        ck_assert(trim_straight(&rm, &sp, &a, &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.at = sp}, &b, &err) == 0);
+        ck_assert_msg(same_trim(&a, &b), "%s: auto 0, 0 is not straight", files[f]);
+        ck_assert(trim_solve(&rm, &(struct trim_request){TRIM_STRAIGHT, sp, 0, 0.1, 0}, &b,
+                             &err) == 0);
+        ck_assert_msg(same_trim(&a, &b), "%s: straight", files[f]);
+        ck_assert(trim_turn(&rm, &sp, 1e-9, &a, &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.at = sp, .turn = 1e-9}, &b, &err) == 0);
+        ck_assert_msg(same_trim(&a, &b) && b.phi != 0, "%s: auto turn", files[f]);
+        ck_assert(trim_sideslip(&rm, &sp, 1e-9, &a, &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.at = sp, .beta = 1e-9}, &b, &err) == 0);
+        ck_assert_msg(same_trim(&a, &b) && b.beta == 1e-9, "%s: auto sideslip",
+                      files[f]);
+        ck_assert(trim_bank(&rm, &sp, 20 * D2R, &a, &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.kind = TRIM_BANK, .at = sp,
+                                                         .turn = 1, .bank = 20 * D2R},
+                             &b, &err) == 0);
+        ck_assert_msg(same_trim(&a, &b), "%s: bank", files[f]);
+        /* the turn at rate 0 and the sideslip of 0: the six equations' straight flight */
+        struct trim_result s0, t0, b0;
+        ck_assert(trim_straight(&rm, &sp, &s0, &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.kind = TRIM_TURN, .at = sp}, &t0,
+                             &err) == 0);
+        ck_assert(trim_solve(&rm, &(struct trim_request){.kind = TRIM_SIDESLIP, .at = sp}, &b0,
+                             &err) == 0);
+        for (int i = 0; i < RB_NX; i++) {
+            assert_near(t0.x[i], b0.x[i], 0);
+            assert_near(t0.x[i], s0.x[i], 1e-9 * fmax(1, fabs(s0.x[i])));
+        }
+        for (int i = 0; i < RB_NU; i++)
+            assert_near(t0.u[i], b0.u[i], 0);
+        /* a turn has the sideslip its side force needs */
+        static const struct trim_request bad[3] = {
+            {.kind = TRIM_AUTO, .turn = 0.1, .beta = 0.05},
+            {.kind = TRIM_TURN, .turn = 0, .beta = -1e-9},
+            {.kind = TRIM_BANK, .bank = 0.3, .beta = 0.05}};
+        for (int k = 0; k < 3; k++) {
+            struct trim_request rq = bad[k];
+            rq.at = sp;
+            ck_assert_int_eq(trim_solve(&rm, &rq, &b, &err), -1);
+            ck_assert_msg(err && strstr(err, "the sideslip must be 0 in a turn"), "%d: %s", k,
+                          err ? err : "(none)");
+            free(err);
+            err = NULL;
+        }
+        vehicle_free(v);
+    }
+}
+END_TEST
+
 /* The steady straight sideslip ([trim] beta; trim_sideslip): the bank's weight
  * component balances the side force (v' = g sin(phi) cos(theta) + Y/m = 0 with p = r = 0,
  * the equations of doc/theory.md §7), a sideslip to the left is the mirror image of one to
@@ -342,6 +420,7 @@ int main(void)
     tcase_add_test(tc, turn_roots_symmetric_and_continuous);
     tcase_add_test(tc, turn_jacobian_against_nonlinear);
     tcase_add_test(tc, sideslip_trim_and_linearization);
+    tcase_add_test(tc, trim_solve_one_entry);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
