@@ -106,14 +106,10 @@ static void fill(struct model *mo, const char *name, enum mode_hint hint, const 
     memcpy(mo->b, b, sizeof(double) * (size_t)(n * m));
 }
 
-int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
-              struct lin_result *out, char **err)
+/* The difference steps of linearize about (x0, u0) at airspeed V into hx, hu. */
+static void lin_steps(const struct rigid_model *rm, const double *x0, const double *u0, double V,
+                      double *hx, double *hu)
 {
-    memset(out, 0, sizeof *out);
-    double xd[RB_NX];
-    struct rigid_air air;
-    if (rigid_deriv(rm, x0, u0, xd, &air))
-        return err_set(err, "linearize: the model cannot be evaluated at the trim");
     /* Steps: h_j = eps^(1/3) s_j, the step that balances the O(h^2) truncation error of a
      * central difference against its O(eps/h) rounding error (Press et al., Numerical
      * Recipes, 2nd ed., §5.7), with s_j the variable's size or a typical scale
@@ -121,50 +117,56 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
      * positions max(|x|, 1000 m or 3000 ft); control angles max(|u|, 1 rad); thrust
      * max(|T|, W), a throttle 0.1 (its range 0 to 1; a smaller scale keeps the steps
      * within one segment of the engine tables); wind components V. */
-    const double e3 = cbrt(DBL_EPSILON), V = air.V, L = rm->us ? 3000.0 : 1000.0;
+    const double e3 = cbrt(DBL_EPSILON), L = rm->us ? 3000.0 : 1000.0;
     for (int j = 0; j < RB_NX; j++) {
         double s = j <= RB_W ? V : j <= RB_PSI || j == RB_POW ? 1.0 : L; /* pow: 1 % */
-        out->hx[j] = e3 * fmax(fabs(x0[j]), s);
+        hx[j] = e3 * fmax(fabs(x0[j]), s);
     }
     for (int j = 0; j < RB_NU; j++) {
         double s = j <= RB_DR ? 1.0 : j == RB_DT ? rm->m * rm->g : V;
         if (j == RB_DT && rm->engine)
             s = 0.1;
-        out->hu[j] = e3 * (j == RB_DT && rm->engine ? s : fmax(fabs(u0[j]), s));
+        hu[j] = e3 * (j == RB_DT && rm->engine ? s : fmax(fabs(u0[j]), s));
     }
-    double F[RB_NX * RB_NX], G[RB_NX * RB_NU], F2[RB_NX * RB_NX], G2[RB_NX * RB_NU];
-    if (jacobians(rm, x0, u0, out->hx, out->hu, 1, F, G) ||
-        jacobians(rm, x0, u0, out->hx, out->hu, 2, F2, G2))
-        return err_set(err, "linearize: the model cannot be evaluated near the trim (a step "
-                            "left its domain)");
-    if (rm->lag) {
-        /* the power lag's row from its law (rigid_power_jacobian): PDOT jumps at 50 %, and
-         * a difference across the jump (a trim just below military power) would read a
-         * spurious engine root of -1e5 /s; pow' depends on pow and dT alone */
-        double dpp, dpt;
-        if (rigid_power_jacobian(rm, x0, u0, &dpp, &dpt))
-            return err_set(err, "linearize: the engine's power command cannot be evaluated "
-                                "at the trim");
-        /* the thrust has a kink at 50 % (idle to military below, military to maximum
-         * above, Stevens & Lewis's THRUST): within a step of it, the pow column by a
-         * one-sided difference on the trim's side (the tables are linear in the power
-         * there, so it is exact) */
-        double P0 = x0[RB_POW], hp = 2 * out->hx[RB_POW];
-        if (fabs(P0 - 50) < hp) {
-            double x[RB_NX], f0[RB_NX], f1[RB_NX], sg = P0 >= 50 ? 1 : -1;
-            memcpy(x, x0, sizeof x);
-            x[RB_POW] = P0 + sg * hp;
-            if (rigid_deriv(rm, x0, u0, f0, NULL) || rigid_deriv(rm, x, u0, f1, NULL))
-                return err_set(err, "linearize: the model cannot be evaluated near the trim");
-            double dz = x[RB_POW] - P0;
-            for (int i = 0; i < RB_NX; i++)
-                F[i * RB_NX + RB_POW] = F2[i * RB_NX + RB_POW] = (f1[i] - f0[i]) / dz;
-        }
-        for (int j = 0; j < RB_NX; j++)
-            F[RB_POW * RB_NX + j] = F2[RB_POW * RB_NX + j] = j == RB_POW ? dpp : 0;
-        for (int j = 0; j < RB_NU; j++)
-            G[RB_POW * RB_NU + j] = G2[RB_POW * RB_NU + j] = j == RB_DT ? dpt : 0;
+}
+
+/* The power lag's rows and columns of F, G and of F2, G2 (the differences at 2h) from its
+ * law (rigid_power_jacobian), for a model with a lag. Returns 0, or -1 with *err. */
+static int lin_power(const struct rigid_model *rm, const double *x0, const double *u0,
+                     const double *hx, double *F, double *G, double *F2, double *G2, char **err)
+{
+    /* the power lag's row from its law (rigid_power_jacobian): PDOT jumps at 50 %, and
+     * a difference across the jump (a trim just below military power) would read a
+     * spurious engine root of -1e5 /s; pow' depends on pow and dT alone */
+    double dpp, dpt;
+    if (rigid_power_jacobian(rm, x0, u0, &dpp, &dpt))
+        return err_set(err, "linearize: the engine's power command cannot be evaluated "
+                            "at the trim");
+    /* the thrust has a kink at 50 % (idle to military below, military to maximum
+     * above, Stevens & Lewis's THRUST): within a step of it, the pow column by a
+     * one-sided difference on the trim's side (the tables are linear in the power
+     * there, so it is exact) */
+    double P0 = x0[RB_POW], hp = 2 * hx[RB_POW];
+    if (fabs(P0 - 50) < hp) {
+        double x[RB_NX], f0[RB_NX], f1[RB_NX], sg = P0 >= 50 ? 1 : -1;
+        memcpy(x, x0, sizeof x);
+        x[RB_POW] = P0 + sg * hp;
+        if (rigid_deriv(rm, x0, u0, f0, NULL) || rigid_deriv(rm, x, u0, f1, NULL))
+            return err_set(err, "linearize: the model cannot be evaluated near the trim");
+        double dz = x[RB_POW] - P0;
+        for (int i = 0; i < RB_NX; i++)
+            F[i * RB_NX + RB_POW] = F2[i * RB_NX + RB_POW] = (f1[i] - f0[i]) / dz;
     }
+    for (int j = 0; j < RB_NX; j++)
+        F[RB_POW * RB_NX + j] = F2[RB_POW * RB_NX + j] = j == RB_POW ? dpp : 0;
+    for (int j = 0; j < RB_NU; j++)
+        G[RB_POW * RB_NU + j] = G2[RB_POW * RB_NU + j] = j == RB_DT ? dpt : 0;
+    return 0;
+}
+
+/* The truncation estimate of F, G from the differences at h (F, G) and 2h (F2, G2). */
+static double lin_trunc(const double *F, const double *G, const double *F2, const double *G2)
+{
     /* Richardson: D(2h) - D(h) = 3 c h^2 + ..., so |D(h) - D(2h)|/3 estimates the error of
      * D(h) (Richardson extrapolation; Press et al. §5.7) */
     double dmax = 0, fmaxv = 0;
@@ -172,14 +174,12 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
         dmax = fmax(dmax, fabs(F[i] - F2[i]) / 3), fmaxv = fmax(fmaxv, fabs(F[i]));
     for (int i = 0; i < RB_NX * RB_NU; i++)
         dmax = fmax(dmax, fabs(G[i] - G2[i]) / 3), fmaxv = fmax(fmaxv, fabs(G[i]));
-    out->trunc = fmaxv > 0 ? dmax / fmaxv : 0;
-    /* a trim turning at psi' = w (a coordinated turn): the position perturbations xN, yE
-     * are taken along and across the trim's heading, turning with it, so that the model
-     * does not change in time: d/dt of R(-w t) dX adds -w J (dxN, dyE), J = [0 -1; 1 0]
-     * (doc/theory.md §7); 0 in straight flight */
-    double w = xd[RB_PSI];
-    F[RB_XN * RB_NX + RB_YE] += w;
-    F[RB_YE * RB_NX + RB_XN] -= w;
+    return fmaxv > 0 ? dmax / fmaxv : 0;
+}
+
+/* The lon/lat coupling of F into out->coupling, lonlat, latlon (out->hx the scales). */
+static void lin_coupling(const double *F, struct lin_result *out)
+{
     /* coupling of the scaled F (D^-1 F D, D = diag of the typical sizes s_j = h_j/eps^1/3):
      * the lon rows against the lat columns and the lat rows against the lon columns */
     double on = 0, all = 0, ol = 0, lo = 0;
@@ -197,7 +197,12 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
         }
     out->coupling = all > 0 ? sqrt(on / all) : 0;
     out->lonlat = sqrt(ol), out->latlon = sqrt(lo);
+}
 
+/* The body-axis models of F, G: full12 (with the power, rigid_nx states), lon6, lat6. */
+static void lin_body_models(const struct rigid_model *rm, const double *F, const double *G,
+                            struct lin_result *out)
+{
     int all_x[RB_NX], all_u[RB_NU];
     for (int i = 0; i < RB_NX; i++)
         all_x[i] = i;
@@ -225,18 +230,22 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
     take(F, G, LAT_X, 6, LAT_U, 3, a, b);
     fill(&out->lat6, "lat6", HINT_LAT, "6-state lateral-directional, body axes (linearized)", 6,
          3, a, b, lat_st, lat_in);
+}
 
-    /* Stability axes at the trim's alpha (the seed's H_B^S; Etkin & Reid §4.7): with
-     * c = cos(alpha), s = sin(alpha): u_s = c u + s w, w_s = -s u + c w, p_s = c p + s r,
-     * r_s = -s p + c r, beta = v/V. The attitude perturbation is one small rotation vector
-     * in either frame: eps_b = [dphi - sin(theta0) dpsi, dtheta, cos(theta0) dpsi] in body
-     * axes (p = phi' - sin(theta) psi', r = cos(theta) psi' at phi = 0; Etkin & Reid
-     * §4.4), eps_s = R eps_b, and eps_s = [dphi_s - sin(gamma0) dpsi_s, dtheta_s,
-     * cos(gamma0) dpsi_s] with gamma0 = theta0 - alpha. */
-    if (fabs(air.beta) > 1e-9 || fabs(x0[RB_PHI]) > 1e-9)
-        return 0; /* a turn: no decoupled stability-axis models (symmetric = 0) */
-    out->symmetric = 1;
-    double al = air.alpha, c = cos(al), s = sin(al), th = x0[RB_THETA], g0 = th - al;
+/* Stability axes at the trim's alpha (the seed's H_B^S; Etkin & Reid §4.7): with
+ * c = cos(alpha), s = sin(alpha): u_s = c u + s w, w_s = -s u + c w, p_s = c p + s r,
+ * r_s = -s p + c r, beta = v/V. The attitude perturbation is one small rotation vector
+ * in either frame: eps_b = [dphi - sin(theta0) dpsi, dtheta, cos(theta0) dpsi] in body
+ * axes (p = phi' - sin(theta) psi', r = cos(theta) psi' at phi = 0; Etkin & Reid
+ * §4.4), eps_s = R eps_b, and eps_s = [dphi_s - sin(gamma0) dpsi_s, dtheta_s,
+ * cos(gamma0) dpsi_s] with gamma0 = theta0 - alpha.
+ * lin_stab_lon: lon (and lonp with a power lag) from F, G at the trim's alpha al. Returns
+ * 0, or -1 with *err. */
+static int lin_stab_lon(const struct rigid_model *rm, const double *F, const double *G,
+                        double al, struct lin_result *out, char **err)
+{
+    int lag = rigid_nx(rm) > RB_POW;
+    double c = cos(al), s = sin(al);
     double T4[16] = {c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     double T4i[16] = {c, -s, 0, 0, s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     static const int LON4[4] = {RB_U, RB_W, RB_Q, RB_THETA}, LON4U[2] = {RB_DE, RB_DT};
@@ -276,6 +285,15 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
     similarity(T4, T4i, a4, b4, 4, 2, as, bs);
     fill(&out->lon, "lon", HINT_LON, "4th-order longitudinal, stability axes (linearized)", 4, 2,
          as, bs, lons, lonu);
+    return 0;
+}
+
+/* lat from F, G (the stability axes of lin_stab_lon's comment) at the trim's alpha al,
+ * pitch attitude th and airspeed V. Returns 0, or -1 with *err. */
+static int lin_stab_lat(const double *F, const double *G, double al, double th, double V,
+                        struct lin_result *out, char **err)
+{
+    double c = cos(al), s = sin(al), g0 = th - al;
     /* lat: body [v p r phi psi] -> stability [r_s beta p_s phi_s psi_s] */
     static const int LAT5[5] = {RB_V, RB_P, RB_R, RB_PHI, RB_PSI}, LAT5U[2] = {RB_DA, RB_DR};
     double cg = cos(g0), sg = sin(g0), st = sin(th), ct = cos(th);
@@ -290,7 +308,7 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
         0,     0,  0, phis[0], phis[1], /* phi_s */
         0,     0,  0, psis[0], psis[1], /* psi_s */
     };
-    double I5[25] = {0}, T5i[25], a5[25], b5[10];
+    double I5[25] = {0}, T5i[25], a5[25], b5[10], as[25], bs[10];
     for (int i = 0; i < 5; i++)
         I5[i * 5 + i] = 1;
     char *e2 = NULL;
@@ -314,6 +332,40 @@ int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
     fill(&out->lat, "lat", HINT_LAT, "4th-order lateral-directional, stability axes (linearized)",
          4, 2, al4, bl4, lats, latu);
     return 0;
+}
+
+int linearize(const struct rigid_model *rm, const double *x0, const double *u0,
+              struct lin_result *out, char **err)
+{
+    memset(out, 0, sizeof *out);
+    double xd[RB_NX];
+    struct rigid_air air;
+    if (rigid_deriv(rm, x0, u0, xd, &air))
+        return err_set(err, "linearize: the model cannot be evaluated at the trim");
+    lin_steps(rm, x0, u0, air.V, out->hx, out->hu);
+    double F[RB_NX * RB_NX], G[RB_NX * RB_NU], F2[RB_NX * RB_NX], G2[RB_NX * RB_NU];
+    if (jacobians(rm, x0, u0, out->hx, out->hu, 1, F, G) ||
+        jacobians(rm, x0, u0, out->hx, out->hu, 2, F2, G2))
+        return err_set(err, "linearize: the model cannot be evaluated near the trim (a step "
+                            "left its domain)");
+    if (rm->lag && lin_power(rm, x0, u0, out->hx, F, G, F2, G2, err))
+        return -1;
+    out->trunc = lin_trunc(F, G, F2, G2);
+    /* a trim turning at psi' = w (a coordinated turn): the position perturbations xN, yE
+     * are taken along and across the trim's heading, turning with it, so that the model
+     * does not change in time: d/dt of R(-w t) dX adds -w J (dxN, dyE), J = [0 -1; 1 0]
+     * (doc/theory.md §7); 0 in straight flight */
+    double w = xd[RB_PSI];
+    F[RB_XN * RB_NX + RB_YE] += w;
+    F[RB_YE * RB_NX + RB_XN] -= w;
+    lin_coupling(F, out);
+    lin_body_models(rm, F, G, out);
+    if (fabs(air.beta) > 1e-9 || fabs(x0[RB_PHI]) > 1e-9)
+        return 0; /* a turn: no decoupled stability-axis models (symmetric = 0) */
+    out->symmetric = 1;
+    if (lin_stab_lon(rm, F, G, air.alpha, out, err))
+        return -1;
+    return lin_stab_lat(F, G, air.alpha, x0[RB_THETA], air.V, out, err);
 }
 
 int lin_alt_gap(const struct model *lon, const struct model *lon6, struct lin_alt_gap *out,
