@@ -56,6 +56,16 @@ struct res *res_num(double x, int sig)
     return r;
 }
 
+struct res *res_num_unit(double x, int sig, const char *unit)
+{
+    struct res *r = res_num(x, sig);
+    if (r && unit && !(r->s = strdup(unit))) {
+        free(r);
+        return NULL;
+    }
+    return r;
+}
+
 struct res *res_str(const char *s)
 {
     struct res *r = node(RES_STR);
@@ -317,6 +327,77 @@ void res_note(struct res *rec, const char *fmt, ...)
     va_start(ap, fmt);
     add_line(rec, &rec->note, &rec->nnote, vfmt(fmt, ap));
     va_end(ap);
+}
+
+static void fmt_value(struct strbuf *sb, const struct res *v);
+
+/* The field at path (keys joined by '.', n bytes) under rec, or NULL. */
+static const struct res *field_at(const struct res *rec, const char *path, size_t n)
+{
+    while (rec && rec->kind == RES_REC) {
+        const char *dot = memchr(path, '.', n);
+        size_t k = dot ? (size_t)(dot - path) : n;
+        const struct res *v = NULL;
+        for (int i = 0; i < rec->nfield && !v; i++)
+            if (rec->field[i].key && strlen(rec->field[i].key) == k &&
+                memcmp(rec->field[i].key, path, k) == 0)
+                v = rec->field[i].v;
+        if (!dot)
+            return v;
+        rec = v, path = dot + 1, n -= k + 1;
+    }
+    return NULL;
+}
+
+/* tpl with its {PATH[:SIG][<FLOOR]} placeholders filled from rec's fields (res.h), or NULL
+ * when out of memory. */
+static char *fill_fields(const struct res *rec, const char *tpl)
+{
+    struct strbuf sb = {0};
+    for (const char *p = tpl; *p;) {
+        const char *o = strchr(p, '{'), *e = o ? strchr(o, '}') : NULL;
+        if (!o || !e) {
+            sb_printf(&sb, "%s", p);
+            break;
+        }
+        sb_append(&sb, p, (size_t)(o - p));
+        const char *colon = memchr(o, ':', (size_t)(e - o)), *lt = memchr(o, '<', (size_t)(e - o));
+        const char *end = colon ? colon : lt ? lt : e;
+        const struct res *v = field_at(rec, o + 1, (size_t)(end - o - 1));
+        double floor = lt ? strtod(lt + 1, NULL) : 0;
+        if (!v) {
+            sb_printf(&sb, "?");
+        } else if (v->kind == RES_NUM && lt && fabs(v->x) < floor) {
+            sb_printf(&sb, "< %.*s", (int)(e - lt - 1), lt + 1);
+        } else if (v->kind == RES_NUM && colon) {
+            struct res w = *v;
+            w.sig = atoi(colon + 1);
+            fmt_value(&sb, &w);
+        } else {
+            fmt_value(&sb, v);
+        }
+        p = e + 1;
+    }
+    char *r = sb.oom ? NULL : strdup(sb_str(&sb));
+    sb_free(&sb);
+    return r;
+}
+
+void res_title_fields(struct res *rec, const char *tpl)
+{
+    if (!rec)
+        return;
+    char *s = fill_fields(rec, tpl);
+    if (!s)
+        rec->failed = 1;
+    free(rec->title);
+    rec->title = s;
+}
+
+void res_caption_fields(struct res *rec, const char *tpl)
+{
+    if (rec)
+        add_line(rec, &rec->caption, &rec->ncaption, fill_fields(rec, tpl));
 }
 
 struct res *res_push(struct res *list, struct res *v)
@@ -643,7 +724,11 @@ static void fmt_value(struct strbuf *sb, const struct res *v)
     case RES_NULL: sb_printf(sb, "-"); break;
     case RES_BOOL: sb_printf(sb, "%s", v->i ? "yes" : "no"); break;
     case RES_INT: sb_printf(sb, "%lld", v->i); break;
-    case RES_NUM: fmt_num(sb, v->x, v->sig); break;
+    case RES_NUM:
+        fmt_num(sb, v->x, v->sig);
+        if (v->s && isfinite(v->x))
+            sb_printf(sb, " %s", v->s);
+        break;
     case RES_STR: sb_printf(sb, "%s", v->s ? v->s : ""); break;
     case RES_POLY: fmt_poly(sb, v->c, v->n, v->s, v->sig); break;
     case RES_ROOTS: fmt_factors(sb, v->r, v->n, v->s, v->sig); break;

@@ -28,7 +28,8 @@ enum res_kind {
     RES_NULL,  /* no value: JSON null, text "-" */
     RES_BOOL,  /* JSON true/false, text yes/no */
     RES_INT,   /* an integer */
-    RES_NUM,   /* a double with the significant figures text shows (JSON keeps all) */
+    RES_NUM,   /* a double with the significant figures text shows (JSON keeps all), and
+                * a unit text shows after it (res_num_unit; JSON the number alone) */
     RES_STR,   /* a string */
     RES_REC,   /* ordered key -> value */
     RES_LIST,  /* values in order */
@@ -107,7 +108,8 @@ struct res {
     long long i;          /* RES_INT, RES_BOOL */
     double x;             /* RES_NUM; RES_ZPK gain */
     int sig;              /* RES_NUM, RES_POLY, RES_ROOTS, RES_ZPK significant figures */
-    char *s;              /* RES_STR; RES_POLY/ROOTS/ZPK variable ("s", "s'") */
+    char *s;              /* RES_STR; RES_POLY/ROOTS/ZPK variable ("s", "s'"); RES_NUM
+                           * its unit or NULL */
     /* RES_REC */
     char *title;          /* text heading line (NULL: none) */
     int title_whole;      /* 1: the title stays one line however long (res_title_whole) */
@@ -135,6 +137,8 @@ struct res *res_null(void);
 struct res *res_bool(int b);
 struct res *res_int(long long i);
 struct res *res_num(double x, int sig);
+/* A number with its unit ("m/s"; NULL: none): text "VALUE UNIT", JSON the number. */
+struct res *res_num_unit(double x, int sig, const char *unit);
 struct res *res_str(const char *s);
 struct res *res_rec(void);
 struct res *res_list(void);
@@ -163,6 +167,16 @@ void res_title_whole(struct res *rec);
 void res_title(struct res *rec, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void res_caption(struct res *rec, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void res_note(struct res *rec, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Record: the title, or a caption line, laid out from the record's own fields: tpl is
+ * literal text in which {PATH} stands for the value of the field PATH (a key, or keys of
+ * nested records joined by '.': {controls.dE_deg}) as the text sink shows a field (a
+ * number to its figures, with its unit); {PATH:SIG} shows a number to SIG figures instead;
+ * {PATH<FLOOR} (or {PATH:SIG<FLOOR}) shows "< FLOOR" for a number whose magnitude is
+ * below FLOOR. The fields (RES_F_JSON ones included) must be added before; a path that
+ * names none shows "?". The handler chooses the words, the result formats the values, so
+ * text shows what JSON carries. */
+void res_title_fields(struct res *rec, const char *tpl);
+void res_caption_fields(struct res *rec, const char *tpl);
 /* List: appends v (taken over); returns v. */
 struct res *res_push(struct res *list, struct res *v);
 /* The value of a record's field, or NULL. */

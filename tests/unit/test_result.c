@@ -1,6 +1,7 @@
 /* test_result.c - src/io/result: one result tree through the text, JSON and CSV sinks
  * (significant figures, alignment, columns left out by priority at a narrow width and kept
- * at a wide one, wrapping, grouped JSON, notes in every sink, CSV quoting and units). */
+ * at a wide one, wrapping, grouped JSON, notes in every sink, CSV quoting and units;
+ * numbers with units, a title and captions laid out from a record's own fields). */
 #include "io/out.h"
 #include "io/result.h"
 #include "testutil.h"
@@ -215,6 +216,40 @@ START_TEST(null_safety)
     ck_assert(res_failed(NULL));
     res_free(r);
     res_free(NULL);
+}
+END_TEST
+
+/* res_num_unit and res_title_fields, res_caption_fields: the values of the record's fields
+ * (nested paths, RES_F_JSON ones too) as text shows them, with their units; a number to
+ * other figures ({x:2}); "< FLOOR" below the floor and the value at it; a path that names
+ * no field "?"; the JSON the same numbers, without units. */
+START_TEST(lines_of_fields)
+{
+    struct res *r = res_rec();
+    res_add(r, "vehicle", NULL, RES_F_JSON, res_str("coef6"));
+    res_add(r, "V", NULL, RES_F_JSON, res_num_unit(100, 6, "m/s"));
+    res_add(r, "residual", NULL, RES_F_JSON, res_num(4.27e-14, 6));
+    res_add(r, "coupling", NULL, RES_F_JSON, res_num(0.0123456, 6));
+    res_add(r, "iterations", NULL, RES_F_JSON, res_int(8));
+    struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
+    res_add(ct, "dE_deg", NULL, 0, res_num_unit(-4.736310381, 6, "deg"));
+    res_add(r, "gone", NULL, RES_F_JSON, res_num_unit(NAN, 6, "m"));
+    res_add(r, "mach", "Mach", 0, res_num_unit(0.45, 4, NULL));
+    res_title_fields(r, "{vehicle}: at V = {V} ({iterations} iterations, residual "
+                        "{residual:2<1e-10})");
+    res_caption_fields(r, "dE {controls.dE_deg}, coupling {coupling:2<1e-9}, "
+                          "{coupling:3<0.0123456}, {nope}, {gone} {unclosed");
+    ck_assert(!res_failed(r));
+    char *t = text_of(r, 200);
+    ck_assert_str_eq(t, "coef6: at V = 100 m/s (8 iterations, residual < 1e-10)\n"
+                        "  dE -4.73631 deg, coupling 0.012, 0.0123, ?, - {unclosed\n"
+                        "  Mach: 0.45\n");
+    free(t);
+    json_t *j = res_json(r);
+    ck_assert(json_real_value(json_object_get(j, "V")) == 100);
+    ck_assert(json_is_null(json_object_get(j, "gone")));
+    json_decref(j);
+    res_free(r);
 }
 END_TEST
 
@@ -445,6 +480,7 @@ int main(void)
     tcase_add_test(tc, wrap_factors);
     tcase_add_test(tc, null_safety);
     tcase_add_test(tc, csv_numbers_as_printf);
+    tcase_add_test(tc, lines_of_fields);
     tcase_add_test(tc, spool_json_csv);
     tcase_add_test(tc, spool_failures);
     suite_add_tcase(s, tc);
