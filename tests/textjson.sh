@@ -1,9 +1,10 @@
 #!/bin/sh
 # textjson.sh - text and JSON are two renderings of one result. Every golden
-# script's eig, modes, compare and tf commands run once as text and once with --json; each
-# number the text shows (to its printed figures, sign aside: factors print -root) must be in
-# the command's JSON, and each 'not available: MODEL' line must name a model the JSON has,
-# so no row or note exists in text alone.
+# script's eig, modes, compare, tf, trim and linearize commands run once as text and once
+# with --json; each number the text shows (to its printed figures, sign aside: factors print
+# -root) must be in the command's JSON, and each 'not available: MODEL' line must name a
+# model the JSON has, so no row or note exists in text alone. A floor ('< 1e-9', '<= 1e-10':
+# a value below what is shown) and a section of a document ('§9') are no data.
 . "$(dirname "$0")/lib.sh"
 cd "$top_srcdir"
 if ! command -v python3 >/dev/null 2>&1; then
@@ -13,7 +14,7 @@ if ! command -v python3 >/dev/null 2>&1; then
 fi
 for spl in tests/golden/*.spl; do
     name=$(basename "$spl" .spl)
-    grep -qE '^(eig|modes|compare|tf)( |$)' "$spl" || continue
+    grep -qE '^(eig|modes|compare|tf|trim|linearize)( |$)' "$spl" || continue
     mkdir -p "$TMPD/w-$name"
     # each line after a marker; nothing that writes files or plots (they change no analysis)
     awk '!/^[[:space:]]*(#|$)/ && !/^(plot|sim|record|save|export|tui|quit|source)( |$)/ {
@@ -54,7 +55,7 @@ for l in jsl:
     elif cur:
         jblk[cur].append(l)
 for k, cmd in tcmd.items():
-    if not re.match(r"(eig|modes|compare|tf)( |$)", cmd) or ";" in cmd:
+    if not re.match(r"(eig|modes|compare|tf|trim|linearize)( |$)", cmd) or ";" in cmd:
         continue
     js = "\n".join(jblk.get(k, []))
     if '"error"' in js:
@@ -65,10 +66,10 @@ for k, cmd in tcmd.items():
             jnums.append(abs(float(m.group(0))))
         except ValueError:
             pass
-    cont = False
+    cont, prev = False, ""
     for l in tblk[k]:
         if not l.startswith("  "):  # a title
-            cont = False
+            cont, prev = False, l.rstrip()
             continue
         if l.startswith("  err %") or l.startswith("  (left out"):
             cont = True  # a legend and its continuation lines
@@ -80,6 +81,11 @@ for k, cmd in tcmd.items():
         if na and '"model":"%s"' % na.group(1) not in js:
             bad.append("%s: text says 'not available: %s', JSON does not" % (cmd, na.group(1)))
         body = re.sub(r"\^\d+|\b1/s'?", "", l)  # powers and units are no data
+        body = re.sub(r"<=? [-+]?[\d.]+(e[-+]?\d+)?|§\d+", "", body)  # floors, sections
+        if re.search(r"<=?$", prev):  # a floor wrapped to this line
+            body = re.sub(r"^\s*[-+]?[\d.]+(e[-+]?\d+)?", "", body)
+        prev = l.rstrip()
+        body = re.sub(r"(\d)j\b", r"\1 j", body)  # an imaginary part: its number
         for m in NUM.finditer(body):
             s = m.group(0)
             x, t = abs(float(s)), tol(s) * (1 + 1e-9) + 1e-300
@@ -91,7 +97,7 @@ if bad:
     sys.exit(1)
 print(checked)
 PY
-    then ok "$name: every number of eig/modes/compare/tf text is in the JSON ($(cat "$TMPD/why") numbers)"
+    then ok "$name: every number of eig/modes/compare/tf/trim/linearize text is in the JSON ($(cat "$TMPD/why") numbers)"
     else notok "$name: text and JSON agree" "$(cat "$TMPD/why")"; fi
 done
 finish

@@ -39,48 +39,59 @@ static int number(struct cmd_ctx *c, const char *key, const char *s, double *out
 static int turn_result(struct cmd_ctx *c, const struct rigid_model *rm,
                        const struct trim_spec *sp, double psidot, const struct trim_result *tr);
 
-/* The notes (and the JSON list 'extrapolated') of where the trim tr lies beyond the model's
- * data: a tabulated model's table variables beyond their breakpoints; a coefficient
- * build-up's alpha more than 10 deg from alpha0, a control beyond 25 deg, in a turn (the
- * build-up is linear: no stall, no control limits; doc/theory.md §7). 0, or -1 out of
- * memory. */
+/* The notes of where the trim tr lies beyond the model's data (a tabulated model's table
+ * variables beyond their breakpoints; a coefficient build-up's alpha more than 10 deg from
+ * alpha0, a control beyond 25 deg, in a turn: the build-up is linear, no stall, no control
+ * limits; doc/theory.md §7): the JSON list 'extrapolated' of their names, and 'beyond', a
+ * record each ({var, value, and lo, hi of the tables or from_alpha0}) whose caption is the
+ * note. 0, or -1 out of memory. */
 static int extrapolated(struct cmd_ctx *c, struct res *r, const struct rigid_model *rm,
                         const struct trim_result *tr, double h)
 {
-    char b[3][40];
+    struct res *ex = NULL, *by = NULL;
+    if (rm->tabulated || tr->phi != 0) {
+        ex = res_add(r, "extrapolated", NULL, RES_F_JSON, res_list());
+        by = res_add(r, "beyond", NULL, 0, res_list());
+    }
     if (rm->tabulated) { /* where the trim needs the tables beyond their breakpoints */
         double at[TV_COUNT] = {tr->alpha * DEG, tr->air.beta * DEG, tr->u[RB_DE] * DEG,
                                tr->u[RB_DA] * DEG, tr->u[RB_DR] * DEG, tr->air.mach, h,
                                tr->u[RB_DT]};
-        static const char *const unit[TV_COUNT] = {" deg", " deg", " deg", " deg", " deg",
-                                                   "", "", ""};
-        struct res *ex = res_add(r, "extrapolated", NULL, RES_F_JSON, res_list());
+        static const char *const unit[TV_COUNT] = {"deg", "deg", "deg", "deg", "deg",
+                                                   NULL, NULL, NULL};
         for (int i = 0; i < TV_COUNT; i++) {
             double lo, hi;
             rigid_tab_range(rm, i, &lo, &hi);
             if (isnan(lo) || (at[i] >= lo - 1e-9 && at[i] <= hi + 1e-9))
                 continue;
             res_push(ex, res_str(tab_var_names[i]));
-            res_caption(r, "note: %s = %s%s is beyond the tables' %s to %s: extrapolated",
-                        tab_var_names[i], out_num(b[0], 40, at[i], 4), unit[i],
-                        out_num(b[1], 40, lo, 4), out_num(b[2], 40, hi, 4));
+            struct res *e = res_push(by, res_rec());
+            res_add(e, "var", NULL, RES_F_JSON, res_str(tab_var_names[i]));
+            res_add(e, "value", NULL, RES_F_JSON, res_num_unit(at[i], 4, unit[i]));
+            res_add(e, "lo", NULL, RES_F_JSON, res_num(lo, 4));
+            res_add(e, "hi", NULL, RES_F_JSON, res_num(hi, 4));
+            res_caption_fields(e, "note: {var} = {value} is beyond the tables' {lo} to {hi}: "
+                                  "extrapolated");
         }
     } else if (tr->phi != 0) {
         double at[4] = {tr->alpha - rm->alpha0, tr->u[RB_DE], tr->u[RB_DA], tr->u[RB_DR]};
         static const char *const name[4] = {"alpha", "dE", "dA", "dR"};
-        struct res *ex = res_add(r, "extrapolated", NULL, RES_F_JSON, res_list());
         for (int i = 0; i < 4; i++) {
             if (fabs(at[i]) * DEG <= (i ? 25 : 10))
                 continue;
             res_push(ex, res_str(name[i]));
-            if (i == 0)
-                res_caption(r, "note: alpha = %s deg is %s deg from the reference alpha0: the "
-                               "linear build-up has no stall",
-                            out_num(b[0], 40, tr->alpha * DEG, 4),
-                            out_num(b[1], 40, at[0] * DEG, 3));
-            else
-                res_caption(r, "note: %s = %s deg: the linear build-up has no control limits",
-                            name[i], out_num(b[0], 40, at[i] * DEG, 4));
+            struct res *e = res_push(by, res_rec());
+            res_add(e, "var", NULL, RES_F_JSON, res_str(name[i]));
+            res_add(e, "value", NULL, RES_F_JSON,
+                    res_num_unit((i ? at[i] : tr->alpha) * DEG, 4, "deg"));
+            if (i == 0) {
+                res_add(e, "from_alpha0", NULL, RES_F_JSON, res_num_unit(at[0] * DEG, 3, "deg"));
+                res_caption_fields(e, "note: alpha = {value} is {from_alpha0} from the reference "
+                                      "alpha0: the linear build-up has no stall");
+            } else {
+                res_caption_fields(e, "note: {var} = {value}: the linear build-up has no "
+                                      "control limits");
+            }
         }
     }
     if (!r)
@@ -137,6 +148,38 @@ static int condition(struct cmd_ctx *c, const char *usage, struct trim_request *
     return 0;
 }
 
+/* The trim's controls under r as the record 'controls': throttle and power_pct (the power
+ * the throttle commands, %; with a lag the state pow) with an engine, thrust, dE_deg,
+ * dA_deg, dR_deg. */
+static void trim_controls(struct res *r, const struct rigid_model *rm,
+                          const struct trim_result *tr)
+{
+    struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
+    if (rm->engine) {
+        res_add(ct, "throttle", NULL, 0, res_num(tr->u[RB_DT], 6));
+        res_add(ct, "power_pct", NULL, 0, res_num_unit(rigid_power_cmd(rm, tr->u), 6, "%"));
+    }
+    res_add(ct, "thrust", NULL, 0, res_num_unit(tr->air.thrust, 6, rm->us ? "lbf" : "N"));
+    res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr->u[RB_DE] * DEG, 6, "deg"));
+    res_add(ct, "dA_deg", NULL, 0, res_num_unit(tr->u[RB_DA] * DEG, 6, "deg"));
+    res_add(ct, "dR_deg", NULL, 0, res_num_unit(tr->u[RB_DR] * DEG, 6, "deg"));
+}
+
+/* The air at the trim under r: qbar, mach, rho and rho_source (where the density comes
+ * from: [flight] rho, Stevens & Lewis's air-data computer or the 1976 atmosphere). */
+static void trim_air(struct res *r, const struct rigid_model *rm, const struct trim_result *tr)
+{
+    res_add(r, "qbar", NULL, RES_F_JSON,
+            res_num_unit(tr->air.qbar, 6, rm->us ? "lbf/ft^2" : "Pa"));
+    res_add(r, "mach", NULL, RES_F_JSON, res_num(tr->air.mach, 4));
+    res_add(r, "rho", NULL, RES_F_JSON,
+            res_num_unit(tr->air.rho, 6, rm->us ? "slug/ft^3" : "kg/m^3"));
+    res_add(r, "rho_source", NULL, RES_F_JSON,
+            res_str(!isnan(rm->rho) ? "[flight] rho"
+                    : rm->adc       ? "Stevens & Lewis's air-data computer"
+                                    : "1976 standard atmosphere"));
+}
+
 int cmd_trim(struct cmd_ctx *c)
 {
     const struct vehicle *v = c->s->veh;
@@ -164,97 +207,77 @@ int cmd_trim(struct cmd_ctx *c)
         return turn_result(c, &rm, &sp, tr.xdot[RB_PSI], &tr);
     if (kind == TRIM_SIDESLIP) /* a steady sideslip: banked, beta, dA, dR not 0 */
         return turn_result(c, &rm, &sp, 0, &tr);
-    const char *lu = rm.us ? "ft" : "m", *vu = rm.us ? "ft/s" : "m/s", *fu = rm.us ? "lbf" : "N";
+    const char *lu = rm.us ? "ft" : "m", *vu = rm.us ? "ft/s" : "m/s";
     struct res *r = c->result = res_rec();
+    res_add(r, "vehicle", NULL, RES_F_JSON, res_str(v->name));
     res_add(r, "converged", NULL, RES_F_JSON, res_bool(1));
-    res_add(r, "V", NULL, RES_F_JSON, res_num(sp.V, 6));
-    res_add(r, "h", NULL, RES_F_JSON, res_num(sp.h, 6));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num(sp.gamma * DEG, 6));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num(tr.alpha * DEG, 6));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num(tr.air.beta * DEG, 6));
-    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num(tr.theta * DEG, 6));
-    struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
-    if (rm.engine)
-        res_add(ct, "throttle", NULL, 0, res_num(tr.u[RB_DT], 6));
-    if (rm.engine) /* the power the throttle commands, and with a lag the state pow */
-        res_add(ct, "power_pct", NULL, 0, res_num(rigid_power_cmd(&rm, tr.u), 6));
-    res_add(ct, "thrust", NULL, 0, res_num(tr.air.thrust, 6));
-    res_add(ct, "dE_deg", NULL, 0, res_num(tr.u[RB_DE] * DEG, 6));
-    res_add(ct, "dA_deg", NULL, 0, res_num(tr.u[RB_DA] * DEG, 6));
-    res_add(ct, "dR_deg", NULL, 0, res_num(tr.u[RB_DR] * DEG, 6));
+    res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp.V, 6, vu));
+    res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp.h, 6, lu));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * DEG, 6, "deg"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * DEG, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.air.beta * DEG, 6, "deg"));
+    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr.theta * DEG, 6, "deg"));
+    trim_controls(r, &rm, &tr);
     res_add(r, "CL", NULL, RES_F_JSON, res_num(tr.air.CL, 6));
     res_add(r, "CD", NULL, RES_F_JSON, res_num(tr.air.CD, 6));
-    res_add(r, "rho", NULL, RES_F_JSON, res_num(tr.air.rho, 6));
+    trim_air(r, &rm, &tr);
     res_add(r, "residual", NULL, RES_F_JSON, res_num(tr.residual, 6));
     res_add(r, "iterations", NULL, RES_F_JSON, res_int(tr.iters));
     if (!r)
         return cmd_fail(c, "out of memory");
-    char b[6][40];
-    res_title(r, "%s: trimmed in straight flight at V = %s %s, h = %s %s, gamma = %s deg "
-                 "(%d iterations, residual %s%s)",
-              v->name, out_num(b[0], 40, sp.V, 6), vu, out_num(b[1], 40, sp.h, 6), lu,
-              out_num(b[2], 40, sp.gamma * DEG, 6), tr.iters, tr.residual < 1e-10 ? "< " : "",
-              tr.residual < 1e-10 ? "1e-10" : out_num(b[3], 40, tr.residual, 2));
-    res_caption(r, "alpha %s deg, theta %s deg, beta 0 deg", out_num(b[0], 40, tr.alpha * DEG, 6),
-                out_num(b[1], 40, tr.theta * DEG, 6));
+    res_title_fields(r, "{vehicle}: trimmed in straight flight at V = {V}, h = {h}, gamma = "
+                        "{gamma_deg} ({iterations} iterations, residual {residual:2<1e-10})");
+    res_caption_fields(r, "alpha {alpha_deg}, theta {theta_deg}, beta 0 deg");
     if (rm.engine)
-        res_caption(r, "dE %s deg, throttle %s (power %s %%, thrust %s %s along body x at "
-                       "Mach %s), dA 0 deg, dR 0 deg",
-                    out_num(b[0], 40, tr.u[RB_DE] * DEG, 6), out_num(b[1], 40, tr.u[RB_DT], 6),
-                    out_num(b[4], 40, rigid_power_cmd(&rm, tr.u), 6),
-                    out_num(b[2], 40, tr.air.thrust, 6), fu, out_num(b[3], 40, tr.air.mach, 4));
+        res_caption_fields(r, "dE {controls.dE_deg}, throttle {controls.throttle} (power "
+                              "{controls.power_pct}, thrust {controls.thrust} along body x at "
+                              "Mach {mach}), dA 0 deg, dR 0 deg");
     else
-        res_caption(r, "dE %s deg, thrust %s %s along body x, dA 0 deg, dR 0 deg",
-                    out_num(b[0], 40, tr.u[RB_DE] * DEG, 6), out_num(b[1], 40, tr.u[RB_DT], 6),
-                    fu);
-    res_caption(r, "CL %s, CD %s, qbar %s %s, rho %s %s (%s)", out_num(b[0], 40, tr.air.CL, 6),
-                out_num(b[1], 40, tr.air.CD, 6), out_num(b[2], 40, tr.air.qbar, 6),
-                rm.us ? "lbf/ft^2" : "Pa", out_num(b[3], 40, tr.air.rho, 6),
-                rm.us ? "slug/ft^3" : "kg/m^3",
-                !isnan(rm.rho) ? "[flight] rho"
-                : rm.adc       ? "Stevens & Lewis's air-data computer"
-                               : "1976 standard atmosphere");
+        res_caption_fields(r, "dE {controls.dE_deg}, thrust {controls.thrust} along body x, dA "
+                              "0 deg, dR 0 deg");
+    res_caption_fields(r, "CL {CL}, CD {CD}, qbar {qbar}, rho {rho} ({rho_source})");
     return extrapolated(c, r, &rm, &tr, sp.h);
-    return 0;
 }
 
-/* The report of a coordinated turn: the straight trim's keys (beta, dA and dR now
- * nonzero), the turn's (turn_rate_deg_s, phi_deg, n, p, q, r in rad/s), the six residual
- * accelerations and the trimmed state. */
+/* The report of a coordinated turn, or of a steady sideslip (psidot 0, phi not 0): the
+ * straight trim's keys (beta, dA and dR now nonzero), the turn's (turn_rate_deg_s,
+ * phi_deg, n, p, q, r in rad/s, and where it turns n_level_turn = 1/cos(phi) and
+ * turn_radius = V cos(gamma)/|psidot|), the six residual accelerations and their largest
+ * (accel_max, angular_accel_max) and the trimmed state. */
 static int turn_result(struct cmd_ctx *c, const struct rigid_model *rm,
                        const struct trim_spec *sp, double psidot, const struct trim_result *tr)
 {
     const struct vehicle *v = c->s->veh;
     const char *lu = rm->us ? "ft" : "m", *vu = rm->us ? "ft/s" : "m/s";
-    const char *fu = rm->us ? "lbf" : "N";
     const double *x = tr->x, *xd = tr->xdot;
+    int slip = psidot == 0 && tr->phi != 0; /* a steady sideslip */
     struct res *r = c->result = res_rec();
+    res_add(r, "vehicle", NULL, RES_F_JSON, res_str(v->name));
+    res_add(r, "flight", NULL, RES_F_JSON,
+            res_str(slip ? "steady sideslip" : "coordinated turn"));
     res_add(r, "converged", NULL, RES_F_JSON, res_bool(1));
-    res_add(r, "V", NULL, RES_F_JSON, res_num(sp->V, 6));
-    res_add(r, "h", NULL, RES_F_JSON, res_num(sp->h, 6));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num(sp->gamma * DEG, 6));
-    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num(psidot * DEG, 6));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num(tr->alpha * DEG, 6));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num(tr->beta * DEG, 6));
-    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num(tr->theta * DEG, 6));
-    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num(tr->phi * DEG, 6));
+    res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp->V, 6, vu));
+    res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp->h, 6, lu));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp->gamma * DEG, 6, "deg"));
+    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * DEG, 6, "deg/s"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr->alpha * DEG, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr->beta * DEG, 6, "deg"));
+    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr->theta * DEG, 6, "deg"));
+    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr->phi * DEG, 6, "deg"));
     res_add(r, "n", NULL, RES_F_JSON, res_num(tr->n, 6));
+    if (psidot != 0) { /* Stevens & Lewis §3.6: a level turn's n = 1/cos(phi), R = V/psidot */
+        res_add(r, "n_level_turn", NULL, RES_F_JSON, res_num(1 / cos(tr->phi), 6));
+        res_add(r, "turn_radius", NULL, RES_F_JSON,
+                res_num_unit(sp->V * cos(sp->gamma) / fabs(psidot), 6, lu));
+    }
     res_add(r, "p", NULL, RES_F_JSON, res_num(x[RB_P], 6));
     res_add(r, "q", NULL, RES_F_JSON, res_num(x[RB_Q], 6));
     res_add(r, "r", NULL, RES_F_JSON, res_num(x[RB_R], 6));
-    struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
-    if (rm->engine)
-        res_add(ct, "throttle", NULL, 0, res_num(tr->u[RB_DT], 6));
-    if (rm->engine)
-        res_add(ct, "power_pct", NULL, 0, res_num(rigid_power_cmd(rm, tr->u), 6));
-    res_add(ct, "thrust", NULL, 0, res_num(tr->air.thrust, 6));
-    res_add(ct, "dE_deg", NULL, 0, res_num(tr->u[RB_DE] * DEG, 6));
-    res_add(ct, "dA_deg", NULL, 0, res_num(tr->u[RB_DA] * DEG, 6));
-    res_add(ct, "dR_deg", NULL, 0, res_num(tr->u[RB_DR] * DEG, 6));
+    trim_controls(r, rm, tr);
     res_add(r, "CL", NULL, RES_F_JSON, res_num(tr->air.CL, 6));
     res_add(r, "CD", NULL, RES_F_JSON, res_num(tr->air.CD, 6));
-    res_add(r, "CY", NULL, RES_F_JSON, res_num(tr->air.CY, 6));
-    res_add(r, "rho", NULL, RES_F_JSON, res_num(tr->air.rho, 6));
+    res_add(r, "CY", NULL, RES_F_JSON, res_num(tr->air.CY, 3));
+    trim_air(r, rm, tr);
     res_add(r, "residual", NULL, RES_F_JSON, res_num(tr->residual, 6));
     res_add(r, "iterations", NULL, RES_F_JSON, res_int(tr->iters));
     static const int RI[6] = {RB_U, RB_V, RB_W, RB_P, RB_Q, RB_R};
@@ -262,63 +285,59 @@ static int turn_result(struct cmd_ctx *c, const struct rigid_model *rm,
     struct res *rs = res_add(r, "residuals", NULL, RES_F_JSON, res_rec());
     for (int i = 0; i < 6; i++)
         res_add(rs, RN[i], NULL, 0, res_num(xd[RI[i]], 6));
-    struct res *st = res_add(r, "state", NULL, RES_F_JSON, res_rec());
-    for (int i = 0; i < rigid_nx(rm); i++)
-        res_add(st, rigid_state_names[i], NULL, 0, res_num(x[i], 6));
-    if (!r)
-        return cmd_fail(c, "out of memory");
-    char b[7][40];
-    int slip = psidot == 0 && tr->phi != 0; /* a steady sideslip */
-    res_title(r, "%s: trimmed in a %s at V = %s %s, h = %s %s, gamma = %s deg, %s %s %s (%d "
-                 "iterations, residual %s%s)",
-              v->name, slip ? "steady sideslip" : "coordinated turn", out_num(b[0], 40, sp->V, 6),
-              vu, out_num(b[1], 40, sp->h, 6), lu, out_num(b[2], 40, sp->gamma * DEG, 6),
-              slip ? "sideslip" : "turn rate",
-              out_num(b[3], 40, (slip ? tr->beta : psidot) * DEG, 6), slip ? "deg" : "deg/s",
-              tr->iters, tr->residual < 1e-10 ? "< " : "",
-              tr->residual < 1e-10 ? "1e-10" : out_num(b[4], 40, tr->residual, 2));
-    if (slip)
-        res_caption(r, "bank phi %s deg (gravity's side component against the side force), "
-                       "load factor n %s: straight flight",
-                    out_num(b[0], 40, tr->phi * DEG, 6), out_num(b[1], 40, tr->n, 6));
-    else if (psidot != 0)
-        res_caption(r, "bank phi %s deg, load factor n %s (1/cos phi %s), turn radius %s %s",
-                    out_num(b[0], 40, tr->phi * DEG, 6), out_num(b[1], 40, tr->n, 6),
-                    out_num(b[2], 40, 1 / cos(tr->phi), 6),
-                    out_num(b[3], 40, sp->V * cos(sp->gamma) / fabs(psidot), 6), lu);
-    else
-        res_caption(r, "bank phi 0 deg, load factor n %s: no turn (straight flight)",
-                    out_num(b[1], 40, tr->n, 6));
-    res_caption(r, "alpha %s deg, beta %s deg, theta %s deg; p %s, q %s, r %s rad/s",
-                out_num(b[0], 40, tr->alpha * DEG, 6), out_num(b[1], 40, tr->beta * DEG, 6),
-                out_num(b[2], 40, tr->theta * DEG, 6), out_num(b[3], 40, x[RB_P], 6),
-                out_num(b[4], 40, x[RB_Q], 6), out_num(b[5], 40, x[RB_R], 6));
-    if (rm->engine)
-        res_caption(r, "dE %s deg, dA %s deg, dR %s deg, throttle %s (thrust %s %s at Mach %s, "
-                       "power %s %%)",
-                    out_num(b[0], 40, tr->u[RB_DE] * DEG, 6),
-                    out_num(b[1], 40, tr->u[RB_DA] * DEG, 6),
-                    out_num(b[2], 40, tr->u[RB_DR] * DEG, 6), out_num(b[3], 40, tr->u[RB_DT], 6),
-                    out_num(b[4], 40, tr->air.thrust, 6), fu, out_num(b[5], 40, tr->air.mach, 4),
-                    out_num(b[6], 40, rigid_power_cmd(rm, tr->u), 6));
-    else
-        res_caption(r, "dE %s deg, dA %s deg, dR %s deg, thrust %s %s along body x",
-                    out_num(b[0], 40, tr->u[RB_DE] * DEG, 6),
-                    out_num(b[1], 40, tr->u[RB_DA] * DEG, 6),
-                    out_num(b[2], 40, tr->u[RB_DR] * DEG, 6), out_num(b[3], 40, tr->u[RB_DT], 6),
-                    fu);
-    res_caption(r, "CL %s, CD %s, CY %s (side force: %s), qbar %s %s",
-                out_num(b[0], 40, tr->air.CL, 6), out_num(b[1], 40, tr->air.CD, 6),
-                out_num(b[2], 40, fabs(tr->air.CY) < 1e-10 ? 0 : tr->air.CY, 3),
-                slip ? "the bank's weight component balances it" : "the turn is coordinated",
-                out_num(b[3], 40, tr->air.qbar, 6), rm->us ? "lbf/ft^2" : "Pa");
     double famax = fmax(fmax(fabs(xd[RB_U]), fabs(xd[RB_V])), fabs(xd[RB_W]));
     double mmax = fmax(fmax(fabs(xd[RB_P]), fabs(xd[RB_Q])), fabs(xd[RB_R]));
-    res_caption(r, "state: u %s, v %s, w %s %s; residual accelerations |u' v' w'| <= %s %s/s^2, "
-                   "|p' q' r'| <= %s rad/s^2",
-                out_num(b[0], 40, x[RB_U], 6), out_num(b[1], 40, x[RB_V], 6),
-                out_num(b[2], 40, x[RB_W], 6), vu, famax < 1e-10 ? "1e-10" : out_num(b[3], 40, famax, 2),
-                lu, mmax < 1e-10 ? "1e-10" : out_num(b[4], 40, mmax, 2));
+    char au[16];
+    snprintf(au, sizeof au, "%s/s^2", lu);
+    res_add(r, "accel_max", NULL, RES_F_JSON, res_num_unit(famax, 2, au));
+    res_add(r, "angular_accel_max", NULL, RES_F_JSON, res_num_unit(mmax, 2, "rad/s^2"));
+    struct res *st = res_add(r, "state", NULL, RES_F_JSON, res_rec());
+    for (int i = 0; i < rigid_nx(rm); i++)
+        res_add(st, rigid_state_names[i], NULL, 0,
+                res_num_unit(x[i], 6, i == RB_W ? vu : NULL)); /* "w 6.9 m/s" */
+    if (!r)
+        return cmd_fail(c, "out of memory");
+    res_title_fields(r, slip ? "{vehicle}: trimmed in a {flight} at V = {V}, h = {h}, gamma = "
+                               "{gamma_deg}, sideslip {beta_deg} ({iterations} iterations, "
+                               "residual {residual:2<1e-10})"
+                             : "{vehicle}: trimmed in a {flight} at V = {V}, h = {h}, gamma = "
+                               "{gamma_deg}, turn rate {turn_rate_deg_s} ({iterations} "
+                               "iterations, residual {residual:2<1e-10})");
+    if (slip)
+        res_caption_fields(r, "bank phi {phi_deg} (gravity's side component against the side "
+                              "force), load factor n {n}: straight flight");
+    else if (psidot != 0)
+        res_caption_fields(r, "bank phi {phi_deg}, load factor n {n} (1/cos phi "
+                              "{n_level_turn}), turn radius {turn_radius}");
+    else
+        res_caption_fields(r, "bank phi 0 deg, load factor n {n}: no turn (straight flight)");
+    res_caption_fields(r, "alpha {alpha_deg}, beta {beta_deg}, theta {theta_deg}; p {p}, q {q}, "
+                          "r {r} rad/s");
+    if (rm->engine)
+        res_caption_fields(r, "dE {controls.dE_deg}, dA {controls.dA_deg}, dR {controls.dR_deg}, "
+                              "throttle {controls.throttle} (thrust {controls.thrust} at Mach "
+                              "{mach}, power {controls.power_pct})");
+    else
+        res_caption_fields(r, "dE {controls.dE_deg}, dA {controls.dA_deg}, dR {controls.dR_deg}, "
+                              "thrust {controls.thrust} along body x");
+    /* the side force within rounding of 0 shows as 0 */
+    static const char *const cy[2][2] = {
+        {"CL {CL}, CD {CD}, CY {CY} (side force: the turn is coordinated), qbar {qbar}",
+         "CL {CL}, CD {CD}, CY 0 (side force: the turn is coordinated), qbar {qbar}"},
+        {"CL {CL}, CD {CD}, CY {CY} (side force: the bank's weight component balances it), "
+         "qbar {qbar}",
+         "CL {CL}, CD {CD}, CY 0 (side force: the bank's weight component balances it), qbar "
+         "{qbar}"}};
+    res_caption_fields(r, cy[slip][fabs(tr->air.CY) < 1e-10]);
+    /* residual accelerations below 1e-10 show as "<= 1e-10" */
+    struct strbuf tpl = {0};
+    sb_printf(&tpl, "state: u {state.u}, v {state.v}, w {state.w}; residual accelerations "
+                    "|u' v' w'| <= %s, |p' q' r'| <= %s",
+              famax < 1e-10 ? (rm->us ? "1e-10 ft/s^2" : "1e-10 m/s^2") : "{accel_max}",
+              mmax < 1e-10 ? "1e-10 rad/s^2" : "{angular_accel_max}");
+    res_caption_fields(r, sb_str(&tpl));
+    res_sbcheck(r, &tpl);
+    sb_free(&tpl);
     return extrapolated(c, r, rm, tr, sp->h);
 }
 
@@ -436,76 +455,85 @@ int cmd_linearize(struct cmd_ctx *c)
         if (k)
             diff[k] = a >= 0 && !rm.tabulated ? max_root_diff(&ms[k], &c->s->an->modes[a]) : NAN;
     }
-    const char *vu = rm.us ? "ft/s" : "m/s", *lu = rm.us ? "ft" : "m";
+    const char *vu = rm.us ? "ft/s" : "m/s", *lu = rm.us ? "ft" : "m", *fu = rm.us ? "lbf" : "N";
     struct res *r = c->result = res_rec();
-    res_add(r, "V", NULL, RES_F_JSON, res_num(sp.V, 6));
-    res_add(r, "h", NULL, RES_F_JSON, res_num(sp.h, 6));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num(sp.gamma * DEG, 6));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num(tr.beta * DEG, 6));
-    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num(psidot * DEG, 6));
-    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num(tr.phi * DEG, 6));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num(tr.alpha * DEG, 6));
-    res_add(r, "coupling", NULL, RES_F_JSON, res_num(lin.coupling, 6));
+    res_add(r, "vehicle", NULL, RES_F_JSON, res_str(v->name));
+    res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp.V, 6, vu));
+    res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp.h, 6, lu));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * DEG, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.beta * DEG, 6, "deg"));
+    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * DEG, 6, "deg/s"));
+    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr.phi * DEG, 6, "deg"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * DEG, 6, "deg"));
+    res_add(r, "coupling", NULL, RES_F_JSON, res_num(lin.coupling, 2));
     struct res *cb = res_add(r, "coupling_blocks", NULL, RES_F_JSON, res_rec());
-    res_add(cb, "lon_lat", NULL, 0, res_num(lin.lonlat, 6));
-    res_add(cb, "lat_lon", NULL, 0, res_num(lin.latlon, 6));
-    res_add(r, "truncation", NULL, RES_F_JSON, res_num(lin.trunc, 6));
+    res_add(cb, "lon_lat", NULL, 0, res_num(lin.lonlat, 3));
+    res_add(cb, "lat_lon", NULL, 0, res_num(lin.latlon, 3));
+    res_add(r, "truncation", NULL, RES_F_JSON, res_num(lin.trunc, 2));
     res_add(r, "symmetric", NULL, RES_F_JSON, res_bool(lin.symmetric));
+    /* the analytic models are those of the reference condition: level flight there carries
+     * W = qbar S (CL0 + CD0 tan(alpha0)) (doc/theory.md §7) */
+    double a0 = rm.alpha0, Wref = 0.5 * tr.air.rho * sp.V * sp.V * rm.S *
+                                  (rm.c.CL0 + rm.c.CD0 * tan(a0));
+    if (rm.tabulated) { /* the trim's throttle (or thrust) and elevator */
+        struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
+        res_add(ct, "dT", NULL, 0, res_num(tr.u[RB_DT], 6));
+        res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr.u[RB_DE] * DEG, 6, "deg"));
+    } else {
+        res_add(r, "alpha0_deg", NULL, RES_F_JSON, res_num_unit(a0 * DEG, 6, "deg"));
+        res_add(r, "W_ref", NULL, RES_F_JSON, res_num_unit(Wref, 6, fu));
+        res_add(r, "weight", NULL, RES_F_JSON, res_num_unit(rm.m * rm.g, 6, fu));
+    }
     struct res *mo = res_add(r, "models", NULL, RES_F_JSON, res_rec());
     for (int k = 0; k < nm; k++) {
         struct res *o = res_add(mo, mine[k]->name, NULL, 0, res_rec());
         roots_json(o, &ms[k]);
         if (k)
-            res_add(o, "max_root_diff_analytic", NULL, 0, res_num(diff[k], 6));
+            res_add(o, "max_root_diff_analytic", NULL, 0, res_num(diff[k], 2));
     }
     if (!r)
         return cmd_fail(c, "out of memory");
-    char b[6][40];
     if (psidot == 0 && tr.phi != 0)
-        res_title(r, "%s: linearized about the steady sideslip at V = %s %s, h = %s %s, gamma "
-                     "= %s deg, sideslip %s deg (bank %s deg, alpha %s deg)",
-                  v->name, out_num(b[0], 40, sp.V, 6), vu, out_num(b[1], 40, sp.h, 6), lu,
-                  out_num(b[2], 40, sp.gamma * DEG, 6), out_num(b[3], 40, tr.beta * DEG, 6),
-                  out_num(b[4], 40, tr.phi * DEG, 6), out_num(b[5], 40, tr.alpha * DEG, 6));
+        res_title_fields(r, "{vehicle}: linearized about the steady sideslip at V = {V}, h = {h}, "
+                            "gamma = {gamma_deg}, sideslip {beta_deg} (bank {phi_deg}, alpha "
+                            "{alpha_deg})");
     else if (tr.phi != 0)
-        res_title(r, "%s: linearized about the coordinated turn at V = %s %s, h = %s %s, gamma "
-                     "= %s deg, turn rate %s deg/s (bank %s deg, alpha %s deg)",
-                  v->name, out_num(b[0], 40, sp.V, 6), vu, out_num(b[1], 40, sp.h, 6), lu,
-                  out_num(b[2], 40, sp.gamma * DEG, 6), out_num(b[3], 40, psidot * DEG, 6),
-                  out_num(b[4], 40, tr.phi * DEG, 6), out_num(b[5], 40, tr.alpha * DEG, 6));
+        res_title_fields(r, "{vehicle}: linearized about the coordinated turn at V = {V}, h = "
+                            "{h}, gamma = {gamma_deg}, turn rate {turn_rate_deg_s} (bank "
+                            "{phi_deg}, alpha {alpha_deg})");
     else
-        res_title(r, "%s: linearized about the trim at V = %s %s, h = %s %s, gamma = %s deg "
-                     "(alpha %s deg)",
-                  v->name, out_num(b[0], 40, sp.V, 6), vu, out_num(b[1], 40, sp.h, 6), lu,
-                  out_num(b[2], 40, sp.gamma * DEG, 6), out_num(b[3], 40, tr.alpha * DEG, 6));
-    res_caption(r, "central differences, truncation estimate %s; lon/lat coupling %s (scaled "
-                   "blocks: lon rows in lat columns %s, lat rows in lon columns %s; 0 in "
-                   "symmetric flight%s)",
-                lin.trunc < 1e-9 ? "< 1e-9" : out_num(b[0], 40, lin.trunc, 2),
-                lin.coupling < 1e-9 ? "< 1e-9" : out_num(b[1], 40, lin.coupling, 2),
-                lin.lonlat < 1e-9 ? "< 1e-9" : out_num(b[2], 40, lin.lonlat, 3),
-                lin.latlon < 1e-9 ? "< 1e-9" : out_num(b[3], 40, lin.latlon, 3),
-                rm.hx != 0 ? " but for the engine rotor's angular momentum HX, which couples "
-                             "pitch and yaw rates"
-                           : "");
-    /* the analytic models are those of the reference condition: level flight there carries
-     * W = qbar S (CL0 + CD0 tan(alpha0)) (doc/theory.md §7) */
-    double a0 = rm.alpha0, Wref = 0.5 * tr.air.rho * sp.V * sp.V * rm.S *
-                                  (rm.c.CL0 + rm.c.CD0 * tan(a0));
+        res_title_fields(r, "{vehicle}: linearized about the trim at V = {V}, h = {h}, gamma = "
+                            "{gamma_deg} (alpha {alpha_deg})");
+    res_caption_fields(r, rm.hx != 0
+                              ? "central differences, truncation estimate {truncation<1e-9}; "
+                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
+                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
+                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric flight "
+                                "but for the engine rotor's angular momentum HX, which couples "
+                                "pitch and yaw rates)"
+                              : "central differences, truncation estimate {truncation<1e-9}; "
+                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
+                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
+                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric "
+                                "flight)");
     if (rm.tabulated)
-        res_caption(r, "the tabulated model (doc/theory.md §9)%s; throttle %s, dE %s deg",
-                    rm.lag && lin.symmetric
-                        ? ", the engine's power lag residualized in lon (the power at its "
-                          "command; full12 and lon6 have the state pow)"
-                    : rm.lag ? ", the engine's power lag as full12's state pow"
-                    : rm.engine ? ", the engine's thrust static (no power lag)"
-                                : "",
-                    out_num(b[0], 40, tr.u[RB_DT], 6), out_num(b[1], 40, tr.u[RB_DE] * DEG, 6));
+        res_caption_fields(r, rm.lag && lin.symmetric
+                                  ? "the tabulated model (doc/theory.md §9), the engine's power "
+                                    "lag residualized in lon (the power at its command; full12 "
+                                    "and lon6 have the state pow); throttle {controls.dT}, dE "
+                                    "{controls.dE_deg}"
+                              : rm.lag ? "the tabulated model (doc/theory.md §9), the engine's "
+                                         "power lag as full12's state pow; throttle "
+                                         "{controls.dT}, dE {controls.dE_deg}"
+                              : rm.engine ? "the tabulated model (doc/theory.md §9), the "
+                                            "engine's thrust static (no power lag); throttle "
+                                            "{controls.dT}, dE {controls.dE_deg}"
+                                          : "the tabulated model (doc/theory.md §9); throttle "
+                                            "{controls.dT}, dE {controls.dE_deg}");
     else
-        res_caption(r, "the reference condition (alpha0 = %s deg) is level flight at W = %s "
-                       "%s; the vehicle weighs %s %s",
-                    out_num(b[0], 40, a0 * DEG, 6), out_num(b[1], 40, Wref, 6),
-                    rm.us ? "lbf" : "N", out_num(b[2], 40, rm.m * rm.g, 6), rm.us ? "lbf" : "N");
+        res_caption_fields(r, "the reference condition (alpha0 = {alpha0_deg}) is level flight "
+                              "at W = {W_ref}; the vehicle weighs {weight}");
+    char b[1][40];
     for (int k = 0; k < nm; k++) {
         struct strbuf sb = {0};
         roots_text(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
