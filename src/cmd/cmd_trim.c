@@ -391,20 +391,21 @@ static double max_root_diff(const struct modes *ma, const struct modes *mb)
     return d;
 }
 
-/* The roots of mo as one caption "NAME (AXES): mode root, ..." into sb. */
-static void roots_text(struct strbuf *sb, const char *name, const char *axes,
+/* The template (res_caption_fields) of the roots of model name under the result's
+ * 'models' as one line "NAME (AXES): mode root, ..." into sb. */
+static void roots_line(struct strbuf *sb, const char *name, const char *axes,
                        const struct modes *ms)
 {
-    char b[2][40];
     sb_printf(sb, "%s (%s):", name, axes);
     for (int i = 0; i < ms->n; i++) {
-        const struct mode *md = &ms->mode[i];
-        if (md->oscillatory)
+        const char *m = name;
+        if (ms->mode[i].oscillatory)
             /* no-break spaces (U+00A0) keep a pair whole where the text wraps */
-            sb_printf(sb, " %s %s\u00a0±\u00a0%sj", md->name, out_num(b[0], 40, md->m.re, 4),
-                      out_num(b[1], 40, md->m.im, 4));
+            sb_printf(sb, " {models.%s.modes.%d.mode} {models.%s.modes.%d.re}\u00a0±\u00a0"
+                          "{models.%s.modes.%d.im}j",
+                      m, i, m, i, m, i);
         else
-            sb_printf(sb, " %s %s", md->name, out_num(b[0], 40, md->m.re, 4));
+            sb_printf(sb, " {models.%s.modes.%d.mode} {models.%s.modes.%d.re}", m, i, m, i);
         sb_printf(sb, i + 1 < ms->n ? "," : "");
     }
 }
@@ -416,8 +417,8 @@ static void roots_json(struct res *o, const struct modes *ms)
     for (int i = 0; i < ms->n; i++) {
         struct res *e = res_push(arr, res_rec());
         res_add(e, "mode", NULL, 0, res_str(ms->mode[i].name));
-        res_add(e, "re", NULL, 0, res_num(ms->mode[i].m.re, 6));
-        res_add(e, "im", NULL, 0, res_num(ms->mode[i].m.im, 6));
+        res_add(e, "re", NULL, 0, res_num(ms->mode[i].m.re, 4));
+        res_add(e, "im", NULL, 0, res_num(ms->mode[i].m.im, 4));
     }
 }
 
@@ -533,10 +534,9 @@ int cmd_linearize(struct cmd_ctx *c)
     else
         res_caption_fields(r, "the reference condition (alpha0 = {alpha0_deg}) is level flight "
                               "at W = {W_ref}; the vehicle weighs {weight}");
-    char b[1][40];
     for (int k = 0; k < nm; k++) {
         struct strbuf sb = {0};
-        roots_text(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
+        roots_line(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
         if (k && rm.tabulated)
             sb_printf(&sb, c->argc ? " (the tabulated vehicle's %s is that at its own condition)"
                                    : " (the vehicle's %s model: this linearization)",
@@ -544,9 +544,10 @@ int cmd_linearize(struct cmd_ctx *c)
         else if (k && isnan(diff[k]))
             sb_printf(&sb, " (no analytic %s model to compare)", mine[k]->name);
         else if (k)
-            sb_printf(&sb, "; against the analytic %s: roots differ by %s relative at most",
-                      mine[k]->name, diff[k] < 1e-6 ? "< 1e-6" : out_num(b[0], 40, diff[k], 2));
-        res_caption(r, "%s", sb_str(&sb));
+            sb_printf(&sb, "; against the analytic %s: roots differ by "
+                           "{models.%s.max_root_diff_analytic<1e-6} relative at most",
+                      mine[k]->name, mine[k]->name);
+        res_caption_fields(r, sb_str(&sb));
         res_sbcheck(r, &sb);
         sb_free(&sb);
     }

@@ -331,14 +331,21 @@ void res_note(struct res *rec, const char *fmt, ...)
 
 static void fmt_value(struct strbuf *sb, const struct res *v);
 
-/* The field at path (keys joined by '.', n bytes) under rec, or NULL. */
+/* The field at path (keys joined by '.', n bytes; a number indexes a list) under rec, or
+ * NULL. */
 static const struct res *field_at(const struct res *rec, const char *path, size_t n)
 {
-    while (rec && rec->kind == RES_REC) {
+    while (rec && (rec->kind == RES_REC || rec->kind == RES_LIST)) {
         const char *dot = memchr(path, '.', n);
         size_t k = dot ? (size_t)(dot - path) : n;
         const struct res *v = NULL;
-        for (int i = 0; i < rec->nfield && !v; i++)
+        if (rec->kind == RES_LIST) {
+            char *end;
+            long i = strtol(path, &end, 10);
+            if (end == path + k && k > 0 && i >= 0 && i < rec->nitem)
+                v = rec->item[i];
+        }
+        for (int i = 0; rec->kind == RES_REC && i < rec->nfield && !v; i++)
             if (rec->field[i].key && strlen(rec->field[i].key) == k &&
                 memcmp(rec->field[i].key, path, k) == 0)
                 v = rec->field[i].v;

@@ -169,7 +169,8 @@ void res_caption(struct res *rec, const char *fmt, ...) __attribute__((format(pr
 void res_note(struct res *rec, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Record: the title, or a caption line, laid out from the record's own fields: tpl is
  * literal text in which {PATH} stands for the value of the field PATH (a key, or keys of
- * nested records joined by '.': {controls.dE_deg}) as the text sink shows a field (a
+ * nested records joined by '.': {controls.dE_deg}; a number indexes a list:
+ * {modes.0.re}) as the text sink shows a field (a
  * number to its figures, with its unit); {PATH:SIG} shows a number to SIG figures instead;
  * {PATH<FLOOR} (or {PATH:SIG<FLOOR}) shows "< FLOOR" for a number whose magnitude is
  * below FLOOR. The fields (RES_F_JSON ones included) must be added before; a path that

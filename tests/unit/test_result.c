@@ -220,7 +220,7 @@ START_TEST(null_safety)
 END_TEST
 
 /* res_num_unit and res_title_fields, res_caption_fields: the values of the record's fields
- * (nested paths, RES_F_JSON ones too) as text shows them, with their units; a number to
+ * (nested paths, list items by index, RES_F_JSON ones too) as text shows them, with their units; a number to
  * other figures ({x:2}); "< FLOOR" below the floor and the value at it; a path that names
  * no field "?"; the JSON the same numbers, without units. */
 START_TEST(lines_of_fields)
@@ -235,14 +235,18 @@ START_TEST(lines_of_fields)
     res_add(ct, "dE_deg", NULL, 0, res_num_unit(-4.736310381, 6, "deg"));
     res_add(r, "gone", NULL, RES_F_JSON, res_num_unit(NAN, 6, "m"));
     res_add(r, "mach", "Mach", 0, res_num_unit(0.45, 4, NULL));
+    struct res *ls = res_add(r, "modes", NULL, RES_F_JSON, res_list());
+    res_add(res_push(ls, res_rec()), "re", NULL, 0, res_num(-1.5, 4));
+    res_add(res_push(ls, res_rec()), "re", NULL, 0, res_num(-0.25, 4));
     res_title_fields(r, "{vehicle}: at V = {V} ({iterations} iterations, residual "
                         "{residual:2<1e-10})");
     res_caption_fields(r, "dE {controls.dE_deg}, coupling {coupling:2<1e-9}, "
-                          "{coupling:3<0.0123456}, {nope}, {gone} {unclosed");
+                          "{coupling:3<0.0123456}, {nope}, {gone}, {modes.1.re} {modes.0.re} "
+                          "{modes.2.re} {modes.x.re} {unclosed");
     ck_assert(!res_failed(r));
     char *t = text_of(r, 200);
     ck_assert_str_eq(t, "coef6: at V = 100 m/s (8 iterations, residual < 1e-10)\n"
-                        "  dE -4.73631 deg, coupling 0.012, 0.0123, ?, - {unclosed\n"
+                        "  dE -4.73631 deg, coupling 0.012, 0.0123, ?, -, -0.25 -1.5 ? ? {unclosed\n"
                         "  Mach: 0.45\n");
     free(t);
     json_t *j = res_json(r);
