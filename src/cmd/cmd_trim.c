@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (180.0 / M_PI)
+#define R2D (180.0 / M_PI) /* degrees per radian */
 
 /* The value of setting key (V, h, gamma, turn, bank) by the number grammar (io/numparse.h):
  * V and h plain numbers in the vehicle's units, gamma and bank angles (deg unless suffixed
@@ -54,8 +54,8 @@ static int extrapolated(struct cmd_ctx *c, struct res *r, const struct rigid_mod
         by = res_add(r, "beyond", NULL, 0, res_list());
     }
     if (rm->tabulated) { /* where the trim needs the tables beyond their breakpoints */
-        double at[TV_COUNT] = {tr->alpha * DEG, tr->air.beta * DEG, tr->u[RB_DE] * DEG,
-                               tr->u[RB_DA] * DEG, tr->u[RB_DR] * DEG, tr->air.mach, h,
+        double at[TV_COUNT] = {tr->alpha * R2D, tr->air.beta * R2D, tr->u[RB_DE] * R2D,
+                               tr->u[RB_DA] * R2D, tr->u[RB_DR] * R2D, tr->air.mach, h,
                                tr->u[RB_DT]};
         static const char *const unit[TV_COUNT] = {"deg", "deg", "deg", "deg", "deg",
                                                    NULL, NULL, NULL};
@@ -77,15 +77,15 @@ static int extrapolated(struct cmd_ctx *c, struct res *r, const struct rigid_mod
         double at[4] = {tr->alpha - rm->alpha0, tr->u[RB_DE], tr->u[RB_DA], tr->u[RB_DR]};
         static const char *const name[4] = {"alpha", "dE", "dA", "dR"};
         for (int i = 0; i < 4; i++) {
-            if (fabs(at[i]) * DEG <= (i ? 25 : 10))
+            if (fabs(at[i]) * R2D <= (i ? 25 : 10))
                 continue;
             res_push(ex, res_str(name[i]));
             struct res *e = res_push(by, res_rec());
             res_add(e, "var", NULL, RES_F_JSON, res_str(name[i]));
             res_add(e, "value", NULL, RES_F_JSON,
-                    res_num_unit((i ? at[i] : tr->alpha) * DEG, 4, "deg"));
+                    res_num_unit((i ? at[i] : tr->alpha) * R2D, 4, "deg"));
             if (i == 0) {
-                res_add(e, "from_alpha0", NULL, RES_F_JSON, res_num_unit(at[0] * DEG, 3, "deg"));
+                res_add(e, "from_alpha0", NULL, RES_F_JSON, res_num_unit(at[0] * R2D, 3, "deg"));
                 res_caption_fields(e, "note: alpha = {value} is {from_alpha0} from the reference "
                                       "alpha0: the linear build-up has no stall");
             } else {
@@ -126,13 +126,13 @@ static int condition(struct cmd_ctx *c, const char *usage, struct trim_request *
         else if (strcmp(k, "h") == 0)
             rq->at.h = x;
         else if (strcmp(k, "gamma") == 0)
-            rq->at.gamma = x / DEG;
+            rq->at.gamma = x / R2D;
         else if (strcmp(k, "beta") == 0)
-            rq->beta = x / DEG;
+            rq->beta = x / R2D;
         else if (strcmp(k, "turn") == 0)
-            rq->turn = x / DEG, *turn_given = 1, nturn++;
+            rq->turn = x / R2D, *turn_given = 1, nturn++;
         else if (strcmp(k, "bank") == 0)
-            rq->bank = x / DEG, rq->kind = TRIM_BANK, nturn++;
+            rq->bank = x / R2D, rq->kind = TRIM_BANK, nturn++;
         else
             return cmd_fail(c, "unknown setting '%s' (V, h, gamma, beta, turn or bank)", k);
     }
@@ -160,9 +160,9 @@ static void trim_controls(struct res *r, const struct rigid_model *rm,
         res_add(ct, "power_pct", NULL, 0, res_num_unit(rigid_power_cmd(rm, tr->u), 6, "%"));
     }
     res_add(ct, "thrust", NULL, 0, res_num_unit(tr->air.thrust, 6, rm->us ? "lbf" : "N"));
-    res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr->u[RB_DE] * DEG, 6, "deg"));
-    res_add(ct, "dA_deg", NULL, 0, res_num_unit(tr->u[RB_DA] * DEG, 6, "deg"));
-    res_add(ct, "dR_deg", NULL, 0, res_num_unit(tr->u[RB_DR] * DEG, 6, "deg"));
+    res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr->u[RB_DE] * R2D, 6, "deg"));
+    res_add(ct, "dA_deg", NULL, 0, res_num_unit(tr->u[RB_DA] * R2D, 6, "deg"));
+    res_add(ct, "dR_deg", NULL, 0, res_num_unit(tr->u[RB_DR] * R2D, 6, "deg"));
 }
 
 /* The air at the trim under r: qbar, mach, rho and rho_source (where the density comes
@@ -213,10 +213,10 @@ int cmd_trim(struct cmd_ctx *c)
     res_add(r, "converged", NULL, RES_F_JSON, res_bool(1));
     res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp.V, 6, vu));
     res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp.h, 6, lu));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * DEG, 6, "deg"));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * DEG, 6, "deg"));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.air.beta * DEG, 6, "deg"));
-    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr.theta * DEG, 6, "deg"));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * R2D, 6, "deg"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * R2D, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.air.beta * R2D, 6, "deg"));
+    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr.theta * R2D, 6, "deg"));
     trim_controls(r, &rm, &tr);
     res_add(r, "CL", NULL, RES_F_JSON, res_num(tr.air.CL, 6));
     res_add(r, "CD", NULL, RES_F_JSON, res_num(tr.air.CD, 6));
@@ -258,12 +258,12 @@ static int turn_result(struct cmd_ctx *c, const struct rigid_model *rm,
     res_add(r, "converged", NULL, RES_F_JSON, res_bool(1));
     res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp->V, 6, vu));
     res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp->h, 6, lu));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp->gamma * DEG, 6, "deg"));
-    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * DEG, 6, "deg/s"));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr->alpha * DEG, 6, "deg"));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr->beta * DEG, 6, "deg"));
-    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr->theta * DEG, 6, "deg"));
-    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr->phi * DEG, 6, "deg"));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp->gamma * R2D, 6, "deg"));
+    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * R2D, 6, "deg/s"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr->alpha * R2D, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr->beta * R2D, 6, "deg"));
+    res_add(r, "theta_deg", NULL, RES_F_JSON, res_num_unit(tr->theta * R2D, 6, "deg"));
+    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr->phi * R2D, 6, "deg"));
     res_add(r, "n", NULL, RES_F_JSON, res_num(tr->n, 6));
     if (psidot != 0) { /* Stevens & Lewis §3.6: a level turn's n = 1/cos(phi), R = V/psidot */
         res_add(r, "n_level_turn", NULL, RES_F_JSON, res_num(1 / cos(tr->phi), 6));
@@ -422,6 +422,79 @@ static void roots_json(struct res *o, const struct modes *ms)
     }
 }
 
+/* The title and lines of linearize's report r from its fields: the trim (tr, turning at
+ * psidot), the differences' quality, the condition the analytic models are of, the roots
+ * of the nm models mine (ms, and diff from the analytic ones), what lon leaves out. */
+static void linearize_lines(const struct cmd_ctx *c, struct res *r,
+                            const struct rigid_model *rm, const struct trim_result *tr,
+                            const struct lin_result *lin, double psidot,
+                            const struct model *const *mine, const struct modes *ms,
+                            const double *diff, int nm)
+{
+    if (psidot == 0 && tr->phi != 0)
+        res_title_fields(r, "{vehicle}: linearized about the steady sideslip at V = {V}, h = {h}, "
+                            "gamma = {gamma_deg}, sideslip {beta_deg} (bank {phi_deg}, alpha "
+                            "{alpha_deg})");
+    else if (tr->phi != 0)
+        res_title_fields(r, "{vehicle}: linearized about the coordinated turn at V = {V}, h = "
+                            "{h}, gamma = {gamma_deg}, turn rate {turn_rate_deg_s} (bank "
+                            "{phi_deg}, alpha {alpha_deg})");
+    else
+        res_title_fields(r, "{vehicle}: linearized about the trim at V = {V}, h = {h}, gamma = "
+                            "{gamma_deg} (alpha {alpha_deg})");
+    res_caption_fields(r, rm->hx != 0
+                              ? "central differences, truncation estimate {truncation<1e-9}; "
+                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
+                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
+                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric flight "
+                                "but for the engine rotor's angular momentum HX, which couples "
+                                "pitch and yaw rates)"
+                              : "central differences, truncation estimate {truncation<1e-9}; "
+                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
+                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
+                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric "
+                                "flight)");
+    if (rm->tabulated)
+        res_caption_fields(r, rm->lag && lin->symmetric
+                                  ? "the tabulated model (doc/theory.md §9), the engine's power "
+                                    "lag residualized in lon (the power at its command; full12 "
+                                    "and lon6 have the state pow); throttle {controls.dT}, dE "
+                                    "{controls.dE_deg}"
+                              : rm->lag ? "the tabulated model (doc/theory.md §9), the engine's "
+                                         "power lag as full12's state pow; throttle "
+                                         "{controls.dT}, dE {controls.dE_deg}"
+                              : rm->engine ? "the tabulated model (doc/theory.md §9), the "
+                                            "engine's thrust static (no power lag); throttle "
+                                            "{controls.dT}, dE {controls.dE_deg}"
+                                          : "the tabulated model (doc/theory.md §9); throttle "
+                                            "{controls.dT}, dE {controls.dE_deg}");
+    else
+        res_caption_fields(r, "the reference condition (alpha0 = {alpha0_deg}) is level flight "
+                              "at W = {W_ref}; the vehicle weighs {weight}");
+    for (int k = 0; k < nm; k++) {
+        struct strbuf sb = {0};
+        roots_line(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
+        if (k && rm->tabulated)
+            sb_printf(&sb, c->argc ? " (the tabulated vehicle's %s is that at its own condition)"
+                                   : " (the vehicle's %s model: this linearization)",
+                      mine[k]->name);
+        else if (k && isnan(diff[k]))
+            sb_printf(&sb, " (no analytic %s model to compare)", mine[k]->name);
+        else if (k)
+            sb_printf(&sb, "; against the analytic %s: roots differ by "
+                           "{models.%s.max_root_diff_analytic<1e-6} relative at most",
+                      mine[k]->name, mine[k]->name);
+        res_caption_fields(r, sb_str(&sb));
+        res_sbcheck(r, &sb);
+        sb_free(&sb);
+    }
+    if (!lin->symmetric)
+        res_caption(r, "lon, lat, lon6, lat6: no decoupled models exist with the wings not "
+                       "level (the axes couple): full12 is the linearization here");
+    else
+        cmd_lon_alt_note(r, &lin->lon, &lin->lon6);
+}
+
 int cmd_linearize(struct cmd_ctx *c)
 {
     const struct vehicle *v = c->s->veh;
@@ -461,11 +534,11 @@ int cmd_linearize(struct cmd_ctx *c)
     res_add(r, "vehicle", NULL, RES_F_JSON, res_str(v->name));
     res_add(r, "V", NULL, RES_F_JSON, res_num_unit(sp.V, 6, vu));
     res_add(r, "h", NULL, RES_F_JSON, res_num_unit(sp.h, 6, lu));
-    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * DEG, 6, "deg"));
-    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.beta * DEG, 6, "deg"));
-    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * DEG, 6, "deg/s"));
-    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr.phi * DEG, 6, "deg"));
-    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * DEG, 6, "deg"));
+    res_add(r, "gamma_deg", NULL, RES_F_JSON, res_num_unit(sp.gamma * R2D, 6, "deg"));
+    res_add(r, "beta_deg", NULL, RES_F_JSON, res_num_unit(tr.beta * R2D, 6, "deg"));
+    res_add(r, "turn_rate_deg_s", NULL, RES_F_JSON, res_num_unit(psidot * R2D, 6, "deg/s"));
+    res_add(r, "phi_deg", NULL, RES_F_JSON, res_num_unit(tr.phi * R2D, 6, "deg"));
+    res_add(r, "alpha_deg", NULL, RES_F_JSON, res_num_unit(tr.alpha * R2D, 6, "deg"));
     res_add(r, "coupling", NULL, RES_F_JSON, res_num(lin.coupling, 2));
     struct res *cb = res_add(r, "coupling_blocks", NULL, RES_F_JSON, res_rec());
     res_add(cb, "lon_lat", NULL, 0, res_num(lin.lonlat, 3));
@@ -479,9 +552,9 @@ int cmd_linearize(struct cmd_ctx *c)
     if (rm.tabulated) { /* the trim's throttle (or thrust) and elevator */
         struct res *ct = res_add(r, "controls", NULL, RES_F_JSON, res_rec());
         res_add(ct, "dT", NULL, 0, res_num(tr.u[RB_DT], 6));
-        res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr.u[RB_DE] * DEG, 6, "deg"));
+        res_add(ct, "dE_deg", NULL, 0, res_num_unit(tr.u[RB_DE] * R2D, 6, "deg"));
     } else {
-        res_add(r, "alpha0_deg", NULL, RES_F_JSON, res_num_unit(a0 * DEG, 6, "deg"));
+        res_add(r, "alpha0_deg", NULL, RES_F_JSON, res_num_unit(a0 * R2D, 6, "deg"));
         res_add(r, "W_ref", NULL, RES_F_JSON, res_num_unit(Wref, 6, fu));
         res_add(r, "weight", NULL, RES_F_JSON, res_num_unit(rm.m * rm.g, 6, fu));
     }
@@ -494,68 +567,7 @@ int cmd_linearize(struct cmd_ctx *c)
     }
     if (!r)
         return cmd_fail(c, "out of memory");
-    if (psidot == 0 && tr.phi != 0)
-        res_title_fields(r, "{vehicle}: linearized about the steady sideslip at V = {V}, h = {h}, "
-                            "gamma = {gamma_deg}, sideslip {beta_deg} (bank {phi_deg}, alpha "
-                            "{alpha_deg})");
-    else if (tr.phi != 0)
-        res_title_fields(r, "{vehicle}: linearized about the coordinated turn at V = {V}, h = "
-                            "{h}, gamma = {gamma_deg}, turn rate {turn_rate_deg_s} (bank "
-                            "{phi_deg}, alpha {alpha_deg})");
-    else
-        res_title_fields(r, "{vehicle}: linearized about the trim at V = {V}, h = {h}, gamma = "
-                            "{gamma_deg} (alpha {alpha_deg})");
-    res_caption_fields(r, rm.hx != 0
-                              ? "central differences, truncation estimate {truncation<1e-9}; "
-                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
-                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
-                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric flight "
-                                "but for the engine rotor's angular momentum HX, which couples "
-                                "pitch and yaw rates)"
-                              : "central differences, truncation estimate {truncation<1e-9}; "
-                                "lon/lat coupling {coupling<1e-9} (scaled blocks: lon rows in "
-                                "lat columns {coupling_blocks.lon_lat<1e-9}, lat rows in lon "
-                                "columns {coupling_blocks.lat_lon<1e-9}; 0 in symmetric "
-                                "flight)");
-    if (rm.tabulated)
-        res_caption_fields(r, rm.lag && lin.symmetric
-                                  ? "the tabulated model (doc/theory.md §9), the engine's power "
-                                    "lag residualized in lon (the power at its command; full12 "
-                                    "and lon6 have the state pow); throttle {controls.dT}, dE "
-                                    "{controls.dE_deg}"
-                              : rm.lag ? "the tabulated model (doc/theory.md §9), the engine's "
-                                         "power lag as full12's state pow; throttle "
-                                         "{controls.dT}, dE {controls.dE_deg}"
-                              : rm.engine ? "the tabulated model (doc/theory.md §9), the "
-                                            "engine's thrust static (no power lag); throttle "
-                                            "{controls.dT}, dE {controls.dE_deg}"
-                                          : "the tabulated model (doc/theory.md §9); throttle "
-                                            "{controls.dT}, dE {controls.dE_deg}");
-    else
-        res_caption_fields(r, "the reference condition (alpha0 = {alpha0_deg}) is level flight "
-                              "at W = {W_ref}; the vehicle weighs {weight}");
-    for (int k = 0; k < nm; k++) {
-        struct strbuf sb = {0};
-        roots_line(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
-        if (k && rm.tabulated)
-            sb_printf(&sb, c->argc ? " (the tabulated vehicle's %s is that at its own condition)"
-                                   : " (the vehicle's %s model: this linearization)",
-                      mine[k]->name);
-        else if (k && isnan(diff[k]))
-            sb_printf(&sb, " (no analytic %s model to compare)", mine[k]->name);
-        else if (k)
-            sb_printf(&sb, "; against the analytic %s: roots differ by "
-                           "{models.%s.max_root_diff_analytic<1e-6} relative at most",
-                      mine[k]->name, mine[k]->name);
-        res_caption_fields(r, sb_str(&sb));
-        res_sbcheck(r, &sb);
-        sb_free(&sb);
-    }
-    if (!lin.symmetric)
-        res_caption(r, "lon, lat, lon6, lat6: no decoupled models exist with the wings not "
-                       "level (the axes couple): full12 is the linearization here");
-    else
-        cmd_lon_alt_note(r, &lin.lon, &lin.lon6);
+    linearize_lines(c, r, &rm, &tr, &lin, psidot, mine, ms, diff, nm);
     return 0;
 }
 

@@ -220,9 +220,9 @@ START_TEST(null_safety)
 END_TEST
 
 /* res_num_unit and res_title_fields, res_caption_fields: the values of the record's fields
- * (nested paths, list items by index, RES_F_JSON ones too) as text shows them, with their units; a number to
- * other figures ({x:2}); "< FLOOR" below the floor and the value at it; a path that names
- * no field "?"; the JSON the same numbers, without units. */
+ * (nested paths, list items by index, RES_F_JSON ones too) as text shows them, with their
+ * units; a number to other figures ({x:2}); "< FLOOR" below the floor and the value at it;
+ * a path that names no field "?"; the JSON the same numbers, without units. */
 START_TEST(lines_of_fields)
 {
     struct res *r = res_rec();
@@ -246,7 +246,8 @@ START_TEST(lines_of_fields)
     ck_assert(!res_failed(r));
     char *t = text_of(r, 200);
     ck_assert_str_eq(t, "coef6: at V = 100 m/s (8 iterations, residual < 1e-10)\n"
-                        "  dE -4.73631 deg, coupling 0.012, 0.0123, ?, -, -0.25 -1.5 ? ? {unclosed\n"
+                        "  dE -4.73631 deg, coupling 0.012, 0.0123, ?, -, -0.25 -1.5 ? ? "
+                        "{unclosed\n"
                         "  Mach: 0.45\n");
     free(t);
     json_t *j = res_json(r);
