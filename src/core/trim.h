@@ -30,6 +30,9 @@ struct trim_result {
     struct rigid_air air; /* airspeed, coefficients, forces at the trim */
 };
 
+/* The four solvers behind trim_solve (below), which every caller uses; they stay public for
+ * the tests that pin their numbers. */
+
 /* Trims rm in straight flight: solves u' = w' = q' = 0 (the symmetric equations; the
  * lateral ones hold with beta = p = r = phi = dA = dR = 0 for a symmetric vehicle) for
  * alpha, dE and the thrust dT (the throttle, 0 to 1, of a model with an engine) with GSL's
