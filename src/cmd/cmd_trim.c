@@ -1,7 +1,9 @@
-/* cmd_trim.c - 'trim': steady straight flight or a coordinated turn of the vehicle's
- * nonlinear model (core/rigid.h, core/trim.h); 'linearize': its linear models about such a
- * trim (core/linearize.h) against the analytic ones. Report only; the session is
- * unchanged. */
+/* cmd_trim.c - 'trim': steady straight flight, a steady sideslip or a coordinated turn of
+ * the vehicle's nonlinear model (core/rigid.h, trim_solve in core/trim.h); 'linearize': its
+ * linear models about such a trim (core/linearize.h) against the analytic ones. Each report
+ * is typed fields (numbers with their figures and units), its title and lines laid out
+ * from them (res_title_fields, res_caption_fields in io/result.h), so JSON carries what the
+ * text shows. Report only; the session is unchanged. */
 #include "config.h"
 
 #include "cmd/cmd.h"
