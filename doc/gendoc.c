@@ -77,7 +77,8 @@ static void commands(void)
 {
     printf("# splane command reference\n\n"
            "Generated from the command descriptors (`src/cmd/cmd_*.c`) by `doc/gendoc "
-           "commands`; do\nnot edit by hand. Commands take unique prefixes; `;` separates "
+           "commands`, but for\nthe part from [Running splane](#running-splane) on, written "
+           "by hand and kept by\n`doc/mkdoc.sh`. Commands take unique prefixes; `;` separates "
            "commands on one\nline and `#` starts a comment. `help COMMAND` prints a command's "
            "section below.\n\n");
     printf("| command | alias | usage | what it does |\n|---|---|---|---|\n");
