@@ -228,6 +228,8 @@ EXTRA_DIST += tests/editing.sh tests/prompt.sh
 EXTRA_DIST += tests/width.sh tests/export.sh tests/textjson.sh tests/simcsv.sh
 TESTS += tests/streammem.sh
 EXTRA_DIST += tests/streammem.sh
+TESTS += tests/readme.sh
+EXTRA_DIST += tests/readme.sh
 
 # ---- fuzzing (tests/fuzz) --------------------------------------------------------------
 # Each target is one LLVMFuzzerTestOneInput. With --enable-fuzzing (clang) libFuzzer links
