@@ -1,10 +1,11 @@
 /* cmd_plot_sweep.c - plot locus, plot sweep and plot contour: a sweep run as
- * 'sweep' runs it (cmd_sweep.c), drawn by src/plot/plot_sweep.c through the plot machinery
- * of cmd_plot.c (files, dry runs, text plots). */
+ * 'sweep' runs it (cmd_sweep.c), drawn by src/plot/plot_sweep.c and rendered by plotrun.h
+ * (files, dry runs, text plots). */
 #include "config.h"
 
 #include "cmd/cmd_sweep.h"
 #include "cmd/handlers.h"
+#include "cmd/plotrun.h"
 #include "core/hq.h"
 #include "core/vehicle.h"
 #include "plot/plot_sweep.h"
@@ -238,7 +239,7 @@ int cmd_plot_locus(struct cmd_ctx *c)
     memset(&p, 0, sizeof p);
     if (prepare(c, &rg, models, nm, &p, "root locus"))
         return -1;
-    int rc = cmd_plot_render(c, "locus", "root", file, build_locus, &p);
+    int rc = plotrun_render(c, "locus", "root", file, build_locus, &p);
     if (rc == 0)
         plot_json(c, &p.r);
     sweep_free(&p.r);
@@ -277,7 +278,7 @@ int cmd_plot_sweep(struct cmd_ctx *c)
                                                         "3.3.1.1");
         p.in.zcaption = p.zcap;
     }
-    int rc = cmd_plot_render(c, "sweep", "value", file, build_sweepq, &p);
+    int rc = plotrun_render(c, "sweep", "value", file, build_sweepq, &p);
     if (rc == 0)
         plot_json(c, &p.r);
     sweep_free(&p.r);
@@ -336,7 +337,7 @@ int cmd_plot_contour(struct cmd_ctx *c)
                  "Bold: the MIL-F-8785C Level 1 minimum Dutch-roll damping ratio (3.3.1.1, Table "
                  "VI); white: no Dutch roll (two real roots)");
     }
-    int rc = cmd_plot_render(c, "contour", "point", file, build_contour, &p);
+    int rc = plotrun_render(c, "contour", "point", file, build_contour, &p);
     if (rc == 0) {
         res_add(c->result, "model", NULL, RES_F_JSON, res_str(p.g.model));
         res_add(c->result, "mode", NULL, RES_F_JSON, res_str(p.g.mode));

@@ -5,6 +5,7 @@
 #include "config.h"
 
 #include "cmd/handlers.h"
+#include "cmd/plotrun.h"
 #include "cmd/shapeview.h"
 #include "core/shape.h"
 #include "plot/plotshape.h"
@@ -427,7 +428,7 @@ int cmd_plot_shape(struct cmd_ctx *c)
     }
     if (h->nratio)
         a.caption[a.ncaption++] = a.cap[2];
-    int rc = cmd_plot_render(c, "shape", "component", file, build_shape, &a);
+    int rc = plotrun_render(c, "shape", "component", file, build_shape, &a);
     if (rc == 0) {
         res_add(c->result, "model", NULL, RES_F_JSON, res_str(mo->name));
         res_add(c->result, "mode", NULL, RES_F_JSON, res_str(h->mode));

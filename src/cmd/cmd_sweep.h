@@ -62,7 +62,7 @@ int cmdsweep_groups(const struct sweep_result *r, int *grp);
 int cmdsweep_grid(struct cmd_ctx *c, int argc, char **argv, int *i, struct sweep_grid *g,
                   struct cmdsweep_range *r1, struct cmdsweep_range *r2);
 
-/* The plot machinery of cmd_plot.c: cmd_plot_render (cmd/handlers.h). */
+/* The plots render through cmd/plotrun.h. */
 
 /* plot locus | sweep | contour (cmd_plot_sweep.c), argv[0] the plot's name. */
 int cmd_plot_locus(struct cmd_ctx *c);

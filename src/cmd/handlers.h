@@ -36,15 +36,6 @@ extern const char *const cmd_assert_errors[]; /* err_zeta_pct err_wn_pct, NULL-e
 int cmd_sim(struct cmd_ctx *c);     /* cmd_plot.c */
 extern const char *const cmd_sim_kinds[]; /* initial step impulse doublet, NULL-ended */
 int cmd_plot(struct cmd_ctx *c);
-/* plot's rendering for builders outside cmd_plot.c: the script build(arg) rendered into
- * FILE (or as text without one), or written as FILE.gp under plot.dryrun; kind names the
- * plot in JSON, noun what a note of left-out values counts. 0, or -1 with c->err. */
-struct strbuf;
-struct plot_out;
-typedef int (*cmd_plot_build_fn)(struct strbuf *sb, const struct plot_out *po, void *arg,
-                                 long *left_out, char **err);
-int cmd_plot_render(struct cmd_ctx *c, const char *kind, const char *noun, const char *file,
-                    cmd_plot_build_fn build, void *arg);
 int cmd_plot_shape(struct cmd_ctx *c); /* cmd_shape.c: plot shape MODEL MODE ... */
 /* 'set plot.NAME VALUE': session options (options.c); *handled 0 if name is not an option
  * (c untouched). */
