@@ -49,7 +49,7 @@ libsplane_a_SOURCES += src/cmd/cmd_sens.c src/cmd/cmd_shape.c src/cmd/shapeview.
 	src/plot/plotshape.c src/plot/plotshape.h
 libsplane_a_SOURCES += src/cmd/cmd_sweep.c src/cmd/cmd_sweep.h src/cmd/cmd_plot_sweep.c \
 	src/plot/plot_sweep.c src/plot/plot_sweep.h
-libsplane_a_SOURCES += src/cmd/plotrun.c src/cmd/plotrun.h
+libsplane_a_SOURCES += src/cmd/plotrun.c src/cmd/plotrun.h src/cmd/cmd_sim.c src/cmd/cmd_sim.h
 
 LIBSPLANE_LIBS = libsplane.a $(ENGINE_LIBS) -lm
 # sweeps use two threads (core/sweep.c sweep_run_threads)

@@ -33,9 +33,9 @@ int cmd_assert(struct cmd_ctx *c);  /* cmd_assert.c */
 int cmd_export(struct cmd_ctx *c);  /* cmd_export.c */
 extern const char *const cmd_assert_ops[];    /* < <= > >= ==, NULL-ended */
 extern const char *const cmd_assert_errors[]; /* err_zeta_pct err_wn_pct, NULL-ended */
-int cmd_sim(struct cmd_ctx *c);     /* cmd_plot.c */
+int cmd_sim(struct cmd_ctx *c);     /* cmd_sim.c */
 extern const char *const cmd_sim_kinds[]; /* initial step impulse doublet, NULL-ended */
-int cmd_plot(struct cmd_ctx *c);
+int cmd_plot(struct cmd_ctx *c);    /* cmd_plot.c */
 int cmd_plot_shape(struct cmd_ctx *c); /* cmd_shape.c: plot shape MODEL MODE ... */
 /* 'set plot.NAME VALUE': session options (options.c); *handled 0 if name is not an option
  * (c untouched). */
@@ -58,7 +58,8 @@ extern const struct cmd_desc cmd_desc_eig, cmd_desc_modes, cmd_desc_compare; /* 
 extern const struct cmd_desc cmd_desc_tf;                                   /* cmd_tf.c */
 extern const struct cmd_desc cmd_desc_sens;                                 /* cmd_sens.c */
 extern const struct cmd_desc cmd_desc_shape;                                /* cmd_shape.c */
-extern const struct cmd_desc cmd_desc_sim, cmd_desc_plot;                   /* cmd_plot.c */
+extern const struct cmd_desc cmd_desc_sim;                                  /* cmd_sim.c */
+extern const struct cmd_desc cmd_desc_plot;                                 /* cmd_plot.c */
 extern const struct cmd_desc cmd_desc_assert;                               /* cmd_assert.c */
 extern const struct cmd_desc cmd_desc_sweep;                                /* cmd_sweep.c */
 extern const struct cmd_desc cmd_desc_hq;                                   /* cmd_hq.c */

@@ -1,5 +1,6 @@
 /* nlsim.c - nonlinear time responses (nlsim.h): the rigid-body equations integrated segment
- * by segment between the input's switch times, output on a fixed grid. */
+ * by segment between the input's switch times, output on a fixed grid; a vehicle's case set
+ * up about its trim and reported in its linearized axis model's states. */
 #include "config.h"
 
 #include "core/nlsim.h"
@@ -8,6 +9,7 @@
 #include "num/linalg.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -411,5 +413,277 @@ int nlsim_gust(const double *x0, double alpha, const char *name, double *wind)
     };
     for (int i = 0; i < 3; i++)
         wind[i] = C[0][i] * wb[0] + C[1][i] * wb[1] + C[2][i] * wb[2];
+    return 0;
+}
+
+/* ---- a nonlinear response of a vehicle (nlsim_case) ------------------------------------ */
+
+/* nc->gm: the axis model (nlsim_axis_model) with the winds as inputs after its controls,
+ * the wind a field fixed in space whose components along the trim's axes enter as core/sim.h
+ * defines the linear models' gusts: a gust u_w, v_w, w_w the model has a state u, beta or w
+ * for as -A[:, j] g (-A[:, beta] g/V), an earth-axis wind w_n, w_e, w_d with a component
+ * along the model's axes as those columns combined by its stability-axis components
+ * (nlsim_gust; doc/theory.md §7). */
+static void wind_model(struct nlsim_case *nc)
+{
+    static const char *const w[6] = {"u_w", "v_w", "w_w", "w_n", "w_e", "w_d"};
+    /* lon with the engine power state when the engine has a lag */
+    const struct model *mo = nlsim_axis_model(nc);
+    double e[3][3], col[6][MODEL_MAX_N];
+    for (int k = 0; k < 3; k++)
+        nlsim_gust(nc->tr.x, nc->tr.alpha, w[k], e[k]);
+    int nw = 0;
+    const char *name[6];
+    for (int k = 0; k < 6 && mo->m + nw < MODEL_MAX_M; k++) {
+        int any = 0;
+        for (int i = 0; i < mo->n; i++)
+            col[nw][i] = 0;
+        for (int i = 0; i < 3; i++) {
+            /* the stability-axis component i of wind k: 1 or 0 for a gust, else the earth
+             * component of the unit gust i (the rotation is orthonormal) */
+            double sc = k < 3 ? (i == k) : e[i][k - 3];
+            int per_v, j = sim_gust_state(mo, w[i], &per_v);
+            if (j < 0 || fabs(sc) < 1e-12)
+                continue;
+            any = 1;
+            for (int r = 0; r < mo->n; r++)
+                col[nw][r] -= MODEL_A(mo, r, j) * sc / (per_v ? nc->V : 1);
+        }
+        if (any)
+            name[nw++] = w[k];
+    }
+    struct model *g = &nc->gm;
+    *g = *mo;
+    g->m = mo->m + nw;
+    for (int r = 0; r < mo->n; r++) {
+        for (int k = 0; k < mo->m; k++)
+            MODEL_B(g, r, k) = MODEL_B(mo, r, k);
+        for (int k = 0; k < nw; k++)
+            MODEL_B(g, r, mo->m + k) = col[k][r];
+    }
+    for (int k = 0; k < nw; k++)
+        snprintf(g->input[mo->m + k], MODEL_LABEL_MAX, "%s", name[k]);
+}
+
+/* The stability-axis roll and yaw angles of the Euler-angle perturbations (phi, psi) at the
+ * trim: the rotation-vector map of linearize.c (Etkin & Reid §4.4, §4.7). */
+static void case_axes(struct nlsim_case *nc)
+{
+    double al = nc->tr.alpha, th = nc->tr.x[RB_THETA], g0 = th - al;
+    double c = cos(al), s = sin(al), st = sin(th), ct = cos(th), cg = cos(g0), sg = sin(g0);
+    double ex[2] = {c, -c * st + s * ct}, ez[2] = {-s, s * st + c * ct};
+    nc->ca = c, nc->sa = s;
+    nc->V = nc->tr.air.V;
+    nc->psis[0] = ez[0] / cg, nc->psis[1] = ez[1] / cg;
+    nc->phis[0] = ex[0] + sg * nc->psis[0], nc->phis[1] = ex[1] + sg * nc->psis[1];
+}
+
+/* The perturbations from the trim, in the stability-axis model's states, of the absolute
+ * rigid-body state x: lat [r_s beta p_s phi_s] with beta = asin(v/V) the sideslip, lon
+ * [u_s w_s q theta] with u_s, w_s the velocity along and normal to the trim's stability x
+ * axis less the trim's (Etkin & Reid §4.7). */
+static void case_perturb(const struct nlsim_case *nc, const double *x, double *y)
+{
+    double c = nc->ca, s = nc->sa;
+    if (nc->full) { /* absolute: nlsim_case_run subtracts the trim's trajectory */
+        memcpy(y, x, sizeof(double) * (size_t)nc->mo->n); /* 12, or 13 with pow */
+    } else if (nc->lat) {
+        double V = sqrt(x[RB_U] * x[RB_U] + x[RB_V] * x[RB_V] + x[RB_W] * x[RB_W]);
+        y[0] = -s * x[RB_P] + c * x[RB_R];
+        y[1] = V > 0 ? asin(x[RB_V] / V) : NAN;
+        y[2] = c * x[RB_P] + s * x[RB_R];
+        y[3] = nc->phis[0] * x[RB_PHI] + nc->phis[1] * x[RB_PSI];
+    } else {
+        y[0] = c * x[RB_U] + s * x[RB_W] - nc->V;
+        y[1] = -s * x[RB_U] + c * x[RB_W];
+        y[2] = x[RB_Q];
+        y[3] = x[RB_THETA] - nc->tr.x[RB_THETA];
+        if (nc->mo->n > 4) /* the engine power of a model with a power lag */
+            y[4] = x[RB_POW] - nc->tr.x[RB_POW];
+    }
+}
+
+/* The body-axis initial perturbation dx of the spec's initial conditions (stability-axis
+ * states): a sideslip beta turns the trim's velocity by beta at constant airspeed and angle
+ * of attack; the rest as the inverse of case_perturb. */
+static void case_initial(const struct nlsim_case *nc, double *dx)
+{
+    double y[5] = {0, 0, 0, 0, 0}, c = nc->ca, s = nc->sa;
+    for (int i = 0; i < nc->sp.nx0 && !nc->full; i++)
+        y[model_state(nc->mo, nc->sp.x0_name[i])] = nc->sp.x0[i];
+    const double *x0 = nc->tr.x;
+    memset(dx, 0, sizeof(double) * RB_NX);
+    if (nc->full) { /* full12's states are the rigid body's */
+        for (int i = 0; i < nc->sp.nx0; i++)
+            dx[model_state(nc->mo, nc->sp.x0_name[i])] = nc->sp.x0[i];
+    } else if (nc->lat) {
+        double us = nc->V * cos(y[1]);
+        dx[RB_U] = c * us - x0[RB_U];
+        dx[RB_W] = s * us - x0[RB_W];
+        dx[RB_V] = nc->V * sin(y[1]);
+        dx[RB_P] = c * y[2] - s * y[0];
+        dx[RB_R] = s * y[2] + c * y[0];
+        /* [phis; psis] (phi, psi) = (phi_s, 0) */
+        double det = nc->phis[0] * nc->psis[1] - nc->phis[1] * nc->psis[0];
+        dx[RB_PHI] = y[3] * nc->psis[1] / det;
+        dx[RB_PSI] = -y[3] * nc->psis[0] / det;
+    } else {
+        double us = nc->V + y[0], ws = y[1];
+        dx[RB_U] = c * us - s * ws - x0[RB_U];
+        dx[RB_W] = s * us + c * ws - x0[RB_W];
+        dx[RB_Q] = y[2];
+        dx[RB_THETA] = y[3];
+        dx[RB_POW] = y[4];
+    }
+}
+
+const struct model *nlsim_axis_model(const struct nlsim_case *nc)
+{
+    return nc->lat ? &nc->lin.lat : nc->lin.lonp.n ? &nc->lin.lonp : &nc->lin.lon;
+}
+
+int nlsim_case_init(struct nlsim_case *nc, const struct vehicle *v, int lat, char **err)
+{
+    nc->lat = lat;
+    /* the vehicle's flight condition ([trim]; doc/theory.md §7) */
+    lin_condition(v, &nc->ts, &nc->turn, &nc->beta);
+    if (vehicle_get(v, P_TYPE) == VT_STATESPACE)
+        return err_set(err, "%s is given as state-space matrices: it has no nonlinear model "
+                            "(that needs [longitudinal.coefficients] or [table.*] sections)",
+                       v->name);
+    if (vehicle_get(v, P_TYPE) == VT_UNDERWATER)
+        return err_set(err, "%s is an underwater vehicle: it has no nonlinear model (the "
+                            "rigid body with aerodynamics is for aircraft)",
+                       v->name);
+    char *e = NULL;
+    if (rigid_from_vehicle(v, &nc->rm, &e)) {
+        err_set(err, "%s has no nonlinear model: %s", v->name, e ? e : "out of memory");
+        free(e);
+        return -1;
+    }
+    if (lin_trim(&nc->rm, &nc->ts, nc->turn, nc->beta, &nc->tr, &e)) {
+        err_set(err, "%s: no trim at its flight condition, so no nonlinear response: %s",
+                v->name, e ? e : "out of memory");
+        free(e);
+        return -1;
+    }
+    if (linearize(&nc->rm, nc->tr.x, nc->tr.u, &nc->lin, err))
+        return -1;
+    case_axes(nc);
+    nc->full = !nc->lin.symmetric;
+    if (nc->full) {
+        nc->mo = &nc->lin.full12;
+    } else {
+        wind_model(nc);
+        nc->mo = &nc->gm;
+    }
+    return 0;
+}
+
+int nlsim_case_defaults(struct nlsim_case *nc, char **err)
+{
+    if (modes_identify(nc->mo, &nc->ms, err))
+        return -1;
+    sim_defaults(&nc->ms, &nc->sp.tmax, &nc->sp.dt);
+    return 0;
+}
+
+/* nlsim_case_run (nlsim.h): the response integrated from the trim, its perturbations from
+ * the trim (from the trim's own trajectory, integrated alike, where the axes couple). */
+int nlsim_case_run(struct nlsim_case *nc, struct sim_result *out, char **err)
+{
+    struct nlsim_spec ns = {.method = NUM_ODE_DOPRI5, .tmax = nc->sp.tmax, .dt = nc->sp.dt,
+                            .kind = NLS_FREE};
+    memset(out, 0, sizeof *out);
+    if (nc->sp.kind == SIM_INITIAL) {
+        case_initial(nc, ns.dx0);
+    } else {
+        int in = -1;
+        for (int j = 0; j < RB_NU; j++)
+            if (strcmp(rigid_input_names[j], nc->sp.input) == 0)
+                in = j;
+        /* the direction the input moves the rigid body's inputs in: one control, or the
+         * earth-axis wind of a gust (nlsim_gust) */
+        double dir[RB_NU] = {0}, w[3];
+        if (nlsim_gust(nc->tr.x, nc->tr.alpha, nc->sp.input, w) == 0) { /* a wind */
+            memcpy(dir + RB_WN, w, sizeof w);
+            memcpy(ns.du, dir, sizeof dir);
+        } else if (in >= 0) {
+            dir[in] = 1;
+        } else {
+            return err_set(err, "nonlinear sim: no input '%s'", nc->sp.input);
+        }
+        ns.input = in;
+        ns.amp = nc->sp.amp;
+        ns.width = nc->sp.width;
+        if (nc->sp.kind == SIM_STEP) {
+            ns.kind = NLS_STEP;
+        } else if (nc->sp.kind == SIM_DOUBLET) {
+            ns.kind = NLS_DOUBLET;
+        } else {
+            double up[RB_NU], um[RB_NU], fp[RB_NX], fm[RB_NX];
+            double h = 1e-6 * fmax(1, in >= 0 ? fabs(nc->tr.u[in]) : 0);
+            for (int j = 0; j < RB_NU; j++)
+                up[j] = nc->tr.u[j] + h * dir[j], um[j] = nc->tr.u[j] - h * dir[j];
+            if (rigid_deriv(&nc->rm, nc->tr.x, up, fp, NULL) ||
+                rigid_deriv(&nc->rm, nc->tr.x, um, fm, NULL))
+                return err_set(err, "nonlinear sim: the model cannot be evaluated at the trim");
+            for (int j = 0; j < RB_NX; j++)
+                ns.dx0[j] = (fp[j] - fm[j]) / (2 * h) * nc->sp.amp;
+        }
+    }
+    struct nlsim_result r;
+    char *e = NULL;
+    if (nlsim_run(&nc->rm, nc->tr.x, nc->tr.u, &ns, &r, &e)) {
+        /* the integrator stalls where the vehicle departs: the angle of attack through
+         * +-180 deg (the tables jump there), the airspeed lost; a signal stops it as any
+         * command */
+        if (e && strcmp(e, "nonlinear sim: interrupted") == 0)
+            err_set(err, "interrupted");
+        else
+            err_set(err, "%s%s", e ? e : "out of memory",
+                    e && strstr(e, "steps before") ? " (the vehicle has departed from the "
+                                                     "trim's neighbourhood: lower tmax)"
+                                                   : "");
+        free(e);
+        return -1;
+    }
+    nc->nvert = r.nvert;
+    memcpy(nc->vert, r.vert, sizeof r.vert);
+    /* with the wings not level the perturbations are from the trim's own trajectory (in a
+     * turn psi, xN, yE move), integrated alike from the trim */
+    struct nlsim_result r0 = {0};
+    struct nlsim_spec n0 = {.method = ns.method, .tmax = ns.tmax, .dt = ns.dt, .kind = NLS_FREE};
+    if (nc->full && nlsim_run(&nc->rm, nc->tr.x, nc->tr.u, &n0, &r0, err)) {
+        nlsim_free(&r);
+        return -1;
+    }
+    int n = nc->mo->n;
+    out->n = n;
+    out->npts = r.npts;
+    out->dt = r.dt;
+    out->t = r.t;
+    out->x = malloc(sizeof(double) * (size_t)n * (size_t)r.npts);
+    r.t = NULL;
+    if (!out->x) {
+        nlsim_free(&r);
+        nlsim_free(&r0);
+        sim_free(out);
+        return err_set(err, "out of memory");
+    }
+    for (int k = 0; k < r.npts; k++) {
+        double *y = out->x + (size_t)k * (size_t)n;
+        case_perturb(nc, r.x + (size_t)k * RB_NX, y);
+        if (nc->full) { /* less the trim's; xN, yE along and across its heading (linearize.c) */
+            const double *x0 = r0.x + (size_t)k * RB_NX;
+            for (int j = 0; j < n; j++)
+                y[j] -= x0[j];
+            double cp = cos(x0[RB_PSI]), sp = sin(x0[RB_PSI]), dn = y[RB_XN], de = y[RB_YE];
+            y[RB_XN] = cp * dn + sp * de;
+            y[RB_YE] = -sp * dn + cp * de;
+        }
+    }
+    nlsim_free(&r);
+    nlsim_free(&r0);
     return 0;
 }

@@ -5,7 +5,9 @@
  * reason; full12's roots are mirror-symmetric in the turn's direction and tend to the
  * straight-flight roots as the turn rate goes to 0; and an independent check of the turn
  * Jacobian: full12's response against the nonlinear rigid body's for a small perturbation
- * about the turn differs by the second order in the amplitude; the steady sideslip alike. */
+ * about the turn differs by the second order in the amplitude; the steady sideslip alike;
+ * and the nonlinear case of core/nlsim.h (the trim, the axis model, the run) set up and run
+ * without the command layer. */
 #define TESTUTIL_VEHICLES
 #include "core/analysis.h"
 #include "core/linearize.h"
@@ -332,6 +334,74 @@ START_TEST(sideslip_trim_and_linearization)
 }
 END_TEST
 
+/* The nonlinear case of core/nlsim.h, set up and run without the command layer: coef6
+ * trimmed and linearized about the lat axis (the winds v_w, w_e added as inputs), a 0.5 deg
+ * sideslip starting at beta(0) = 0.5 deg and following the linear lat response to second
+ * order; in a turn the axes couple (full12's states); a state-space and an underwater
+ * vehicle have no nonlinear model, said with their names. */
+static struct nlsim_case nc; /* large: not on the stack */
+
+START_TEST(nlsim_case_without_the_commands)
+{
+    struct vehicle *v = load_only("tests/data/coef6.veh");
+    char *err = NULL;
+    ck_assert_msg(nlsim_case_init(&nc, v, 1, &err) == 0, "%s", err);
+    ck_assert_int_eq(nc.full, 0);
+    ck_assert_ptr_eq(nc.mo, &nc.gm);
+    ck_assert_ptr_eq(nlsim_axis_model(&nc), &nc.lin.lat);
+    ck_assert_int_eq(nc.mo->n, 4);
+    ck_assert_int_eq(nc.mo->m, nc.lin.lat.m + 2);
+    ck_assert_int_ge(model_input(nc.mo, "v_w"), 0);
+    ck_assert_int_ge(model_input(nc.mo, "w_e"), 0);
+    int jb = model_state(nc.mo, "beta");
+    ck_assert_int_ge(jb, 0);
+    memset(&nc.sp, 0, sizeof nc.sp);
+    nc.sp.kind = SIM_INITIAL;
+    nc.sp.nx0 = 1;
+    snprintf(nc.sp.x0_name[0], MODEL_LABEL_MAX, "beta");
+    nc.sp.x0[0] = 0.5 * D2R;
+    ck_assert_msg(nlsim_case_defaults(&nc, &err) == 0, "%s", err);
+    ck_assert(nc.sp.tmax > 0 && nc.sp.dt > 0 && nc.sp.dt < nc.sp.tmax);
+    nc.sp.tmax = 5;
+    nc.sp.dt = 0.05;
+    struct sim_result nl, li;
+    ck_assert_msg(nlsim_case_run(&nc, &nl, &err) == 0, "%s", err);
+    ck_assert_msg(sim_run(nc.mo, &nc.sp, &li, &err) == 0, "%s", err);
+    ck_assert_int_eq(nl.n, 4);
+    ck_assert_int_eq(nl.npts, li.npts);
+    ck_assert_double_eq_tol(nl.x[jb], 0.5 * D2R, 1e-12);
+    double dmax = 0;
+    for (int i = 0; i < nl.npts; i++)
+        for (int j = 0; j < 4; j++) {
+            double d = fabs(nl.x[(size_t)i * 4 + j] - li.x[(size_t)i * 4 + j]);
+            dmax = d > dmax ? d : dmax;
+        }
+    ck_assert_msg(dmax < 0.05 * 0.5 * D2R, "nonlinear and linear differ by %g", dmax);
+    ck_assert_int_eq(nc.nvert, 0);
+    sim_free(&nl);
+    sim_free(&li);
+    /* a turn couples the axes: full12's states, whatever the axis asked */
+    vehicle_set(v, P_TRIM_TURN, 3);
+    ck_assert_msg(nlsim_case_init(&nc, v, 0, &err) == 0, "%s", err);
+    ck_assert_int_eq(nc.full, 1);
+    ck_assert_ptr_eq(nc.mo, &nc.lin.full12);
+    vehicle_free(v);
+    v = load_only("vehicles/bizjet-ss.veh");
+    ck_assert_int_eq(nlsim_case_init(&nc, v, 1, &err), -1);
+    ck_assert_msg(strstr(err, "is given as state-space matrices") && strstr(err, v->name) == err,
+                  "%s", err);
+    free(err);
+    err = NULL;
+    vehicle_free(v);
+    v = load_only("vehicles/ncsl-287-76.veh");
+    ck_assert_int_eq(nlsim_case_init(&nc, v, 1, &err), -1);
+    ck_assert_msg(strstr(err, "is an underwater vehicle") && strstr(err, v->name) == err, "%s",
+                  err);
+    free(err);
+    vehicle_free(v);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("linturn");
@@ -342,6 +412,7 @@ int main(void)
     tcase_add_test(tc, turn_roots_symmetric_and_continuous);
     tcase_add_test(tc, turn_jacobian_against_nonlinear);
     tcase_add_test(tc, sideslip_trim_and_linearization);
+    tcase_add_test(tc, nlsim_case_without_the_commands);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -1,0 +1,749 @@
+/* cmd_sim.c - sim: time responses of the linear models and of the nonlinear rigid body, and
+ * the words of a response as 'sim' and 'plot time' take them (cmd_sim.h). The nonlinear
+ * set-up and integration are core/nlsim.h's; this file parses and reports. */
+#include "config.h"
+
+#include "cmd/cmd_sim.h"
+#include "cmd/handlers.h"
+#include "core/nlsim.h"
+#include "core/sim.h"
+#include "io/numparse.h"
+#include "plot/plots.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- the simulation spec (cmd_sim.h) ---------------------------------------------- */
+
+/* Whether name is a wind: a gust along a model's axes (core/sim.h) or the wind toward north,
+ * east or down, the disturbance inputs w_n w_e w_d of the linearized models (rigid.h). */
+static int wind_named(const char *name)
+{
+    for (int j = RB_WN; j <= RB_WD; j++)
+        if (strcmp(name, rigid_input_names[j]) == 0)
+            return 1;
+    return sim_gust_named(name);
+}
+
+/* The rule for a value typed for state or input name of model mo (io/numparse.h): angles
+ * in deg, angular rates in deg/s (per s' in a prime system), both returned in rad and
+ * rad/s; velocities and the throttle dT plain numbers. */
+static struct num_rule value_rule(const struct cmd_ctx *c, const struct model *mo,
+                                  const char *name, int is_input)
+{
+    struct num_rule r = {.kind = NUM_PLAIN, .name = name, .prime = mo->time_unit_s > 0, .si = 1};
+    if (is_input) {
+        /* control deflections are angles; dT is a throttle setting (per unit); a gust a
+         * speed in the vehicle's unit */
+        int per_v;
+        if ((model_input(mo, name) < 0 && sim_gust_state(mo, name, &per_v) >= 0) ||
+            wind_named(name)) {
+            r.unit = vehicle_get(c->s->veh, P_UNITS) == VU_US ? "ft/s" : "m/s";
+            return r;
+        }
+        r.kind = strcmp(name, "dT") == 0 ? NUM_PLAIN : NUM_ANGLE;
+        return r;
+    }
+    double sc;
+    const char *u = plot_state_unit(name, vehicle_get(c->s->veh, P_UNITS) == VU_US, &sc);
+    if (strcmp(u, "deg") == 0)
+        r.kind = NUM_ANGLE;
+    else if (strcmp(u, "deg/s") == 0)
+        r.kind = NUM_RATE;
+    else
+        r.unit = r.prime ? "U0" : u;
+    return r;
+}
+
+/* The time after word w ("tmax", "dt", "the doublet width") of model mo: positive, in s
+ * (s' in a prime system). 0 and *x, or -1 with c->err. */
+static int parse_time(struct cmd_ctx *c, const struct model *mo, const char *w,
+                      const char *text, double *x)
+{
+    struct num_rule r = {.kind = NUM_TIME, .name = w, .prime = mo->time_unit_s > 0,
+                         .range = NR_POSITIVE};
+    return cmd_parse_number(c, text, &r, x);
+}
+
+const char *const cmd_sim_kinds[] = {"initial", "step", "impulse", "doublet", NULL};
+
+/* The initial conditions STATE=VALUE from argv[*i] on. 0, or -1 with c->err. */
+static int parse_x0(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int *i,
+                    struct sim_spec *sp, const char *usage)
+{
+    for (; *i < argc && strchr(argv[*i], '='); (*i)++) {
+        const char *w = argv[*i], *eq = strchr(w, '=');
+        char name[MODEL_LABEL_MAX];
+        size_t n = (size_t)(eq - w);
+        if (n == 0 || n >= sizeof name)
+            return cmd_fail(c, "bad initial condition '%s' (STATE=VALUE)", w);
+        memcpy(name, w, n);
+        name[n] = 0;
+        if (model_state(mo, name) < 0)
+            return cmd_fail(c, "model '%s' has no state '%s'", mo->name, name);
+        double x;
+        struct num_rule r = value_rule(c, mo, name, 0);
+        if (cmd_parse_number(c, eq + 1, &r, &x))
+            return -1;
+        if (sp->nx0 >= MODEL_MAX_N)
+            return cmd_fail(c, "too many initial conditions (at most %d)", MODEL_MAX_N);
+        snprintf(sp->x0_name[sp->nx0], MODEL_LABEL_MAX, "%s", name);
+        sp->x0[sp->nx0++] = x;
+    }
+    if (sp->nx0 == 0)
+        return cmd_fail(c, "missing initial condition STATE=VALUE (usage: %s)", usage);
+    return 0;
+}
+
+/* INPUT [AMPLITUDE] (and the doublet's WIDTH) from argv[*i] on. 0, or -1 with c->err. */
+static int parse_input(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int *i,
+                       struct sim_spec *sp, const char *usage)
+{
+    if (*i >= argc)
+        return cmd_fail(c, "missing input name (usage: %s)", usage);
+    /* a gust u_w, v_w, w_w: wind along the model's axes through its A matrix (core/sim.h),
+     * for the linear models of a dimensional vehicle */
+    int per_v, gust = model_input(mo, argv[*i]) < 0 && sim_gust_state(mo, argv[*i], &per_v) >= 0;
+    if (gust && mo->time_unit_s > 0)
+        return cmd_fail(c, "gust %s: not for a prime-system model ('%s'); use its dimensional "
+                           "twin", argv[*i], mo->name);
+    if (gust && per_v && !(vehicle_get(c->s->veh, P_V) > 0))
+        return cmd_fail(c, "gust %s of '%s' needs the vehicle's speed V ([flight] V)", argv[*i],
+                        mo->name);
+    if (model_input(mo, argv[*i]) < 0 && !gust)
+        return cmd_fail(c, "model '%s' has no input '%s'%s", mo->name, argv[*i],
+                        sim_gust_named(argv[*i])
+                            ? " (a gust needs a state u, v, w, beta or alpha to act through)"
+                            : "");
+    sp->gust_v = gust ? vehicle_get(c->s->veh, P_V) : 0;
+    snprintf(sp->input, sizeof sp->input, "%s", argv[(*i)++]);
+    sp->amp = 1;
+    /* the amplitude is optional but for a doublet: a word that starts as a number, unless
+     * it names a file (a '.' after the number: "1.png") */
+    const char *a = *i < argc ? argv[*i] : "";
+    size_t n = numparse_span(a);
+    if (n > 0 && !strchr(a + n, '.')) {
+        struct num_rule r = value_rule(c, mo, sp->input, 1);
+        if (cmd_parse_number(c, a, &r, &sp->amp))
+            return -1;
+        (*i)++;
+    } else if (sp->kind == SIM_DOUBLET) {
+        return cmd_fail(c, "missing doublet amplitude (usage: sim doublet MODEL INPUT AMP WIDTH)");
+    }
+    if (sp->kind == SIM_DOUBLET) {
+        if (*i >= argc)
+            return cmd_fail(c, "missing doublet width in %s (usage: sim doublet MODEL INPUT AMP "
+                               "WIDTH)",
+                            mo->time_unit_s > 0 ? "s'" : "s");
+        if (parse_time(c, mo, "the doublet width", argv[*i], &sp->width))
+            return -1;
+        (*i)++;
+    }
+    return 0;
+}
+
+/* "with M,M": the approximations to draw beside the model. 0, or -1 with c->err. */
+static int parse_with(struct cmd_ctx *c, const char *arg, struct cmdsim_extra *ex)
+{
+    char *list = strdup(arg);
+    if (!list)
+        return cmd_fail(c, "out of memory");
+    ex->nwith = 0;
+    int rc = 0;
+    char *save = NULL;
+    for (char *t = strtok_r(list, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+        if (ex->nwith >= PLOT_MAX_SERIES - 1) {
+            rc = cmd_fail(c, "too many models after 'with' (at most %d besides the plotted "
+                             "model)",
+                          PLOT_MAX_SERIES - 1);
+            break;
+        }
+        if (cmd_need_model(c, t) < 0) {
+            rc = -1;
+            break;
+        }
+        snprintf(ex->with[ex->nwith++], MODEL_NAME_MAX, "%s", t);
+    }
+    free(list);
+    return rc;
+}
+
+/* The response kind named by w (initial, step, impulse, doublet) into sp->kind, resetting
+ * sp and ex (when not NULL). 0, or -1 with c->err. */
+static int spec_kind(struct cmd_ctx *c, const char *w, struct sim_spec *sp,
+                     struct cmdsim_extra *ex)
+{
+    memset(sp, 0, sizeof *sp);
+    if (ex) {
+        memset(ex, 0, sizeof *ex);
+        ex->nwith = -1;
+    }
+    for (int i = 0; cmd_sim_kinds[i]; i++)
+        if (strcmp(w, cmd_sim_kinds[i]) == 0) {
+            sp->kind = (enum sim_kind)i;
+            return 0;
+        }
+    return cmd_fail(c, "unknown response '%s' (initial, step, impulse or doublet)", w);
+}
+
+/* The words after a spec's response, from argv[i] on: tmax T and dt DT, and for plots
+ * (ex != NULL) 'with', state names of mo and a file. A nonlinear response (axis: "lat" or
+ * "lon", else NULL) is drawn 'with linear' only. 0, or -1 with c->err. */
+static int spec_tail(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int i,
+                     struct sim_spec *sp, struct cmdsim_extra *ex, const char *usage,
+                     const char *axis)
+{
+    for (; i < argc; i++) {
+        const char *w = argv[i];
+        if (strcmp(w, "tmax") == 0 || strcmp(w, "dt") == 0) {
+            double x;
+            if (i + 1 >= argc)
+                return cmd_fail(c, "%s needs a positive time in %s", w,
+                                mo->time_unit_s > 0 ? "s'" : "s");
+            if (parse_time(c, mo, w, argv[i + 1], &x))
+                return -1;
+            *(w[0] == 't' ? &sp->tmax : &sp->dt) = x;
+            i++;
+        } else if (!ex) {
+            return cmd_fail(c, "unexpected argument '%s' (usage: %s)", w, usage);
+        } else if (strcmp(w, "with") == 0 && axis) {
+            if (i + 1 >= argc || strcmp(argv[i + 1], "linear") != 0)
+                return cmd_fail(c, "a nonlinear response is drawn 'with linear' (the "
+                                   "linearization at the trim) only");
+            ex->nwith = 1;
+            i++;
+        } else if (strcmp(w, "with") == 0) {
+            if (i + 1 >= argc)
+                return cmd_fail(c, "with needs model names (e.g. with dr,rs)");
+            if (parse_with(c, argv[++i], ex))
+                return -1;
+        } else if (strchr(w, '.') || strchr(w, '/')) {
+            if (ex->file)
+                return cmd_fail(c, "two output files given ('%s', '%s')", ex->file, w);
+            ex->file = w;
+        } else if (model_state(mo, w) >= 0) {
+            if (ex->nstates >= MODEL_MAX_N)
+                return cmd_fail(c, "too many states to plot (at most %d)", MODEL_MAX_N);
+            ex->states[ex->nstates++] = w;
+        } else if (axis) {
+            return cmd_fail(c, "'%s' is not a state of the %s axis, a file name or an option "
+                               "(usage: %s)",
+                            w, axis, usage);
+        } else {
+            return cmd_fail(c, "'%s' is not a state of '%s', a file name or an option (usage: "
+                               "%s)",
+                            w, mo->name, usage);
+        }
+    }
+    return 0;
+}
+
+int cmdsim_parse(struct cmd_ctx *c, int argc, char **argv, struct sim_spec *sp,
+                 struct cmdsim_extra *ex)
+{
+    const char *usage = ex ? "plot time SIMSPEC [with MODEL,...] [STATE...] [FILE]"
+                           : "sim initial|step|impulse|doublet MODEL ARGS... [tmax T] [dt DT]";
+    if (argc < 2) {
+        memset(sp, 0, sizeof *sp);
+        return cmd_fail(c, "missing argument (usage: %s)", usage);
+    }
+    if (spec_kind(c, argv[0], sp, ex))
+        return -1;
+    int k = cmd_need_model(c, argv[1]);
+    if (k < 0)
+        return -1;
+    const struct model *mo = &c->s->an->model[k];
+    int i = 2;
+    if (sp->kind == SIM_INITIAL ? parse_x0(c, mo, argc, argv, &i, sp, usage)
+                                : parse_input(c, mo, argc, argv, &i, sp, usage))
+        return -1;
+    sim_defaults(&c->s->an->modes[k], &sp->tmax, &sp->dt);
+    if (spec_tail(c, mo, argc, argv, i, sp, ex, usage, NULL))
+        return -1;
+    return k;
+}
+
+int cmdsim_is_gust(const struct sim_spec *sp)
+{
+    return sp->kind != SIM_INITIAL && wind_named(sp->input);
+}
+
+/* "beta(0) = 5 deg", "dR step 1 deg" or "v_w step 3 m/s" for titles and summaries: angles
+ * and rates in degrees, inputs (control deflections) in degrees, gusts in the speed unit
+ * (us: ft/s); times in the unit tu ("s", "s'"). */
+static void describe(const struct sim_spec *sp, const char *tu, int us, char *buf, size_t len)
+{
+    size_t pos = 0;
+    buf[0] = 0;
+    double k = 180.0 / M_PI;
+    if (sp->kind == SIM_INITIAL) {
+        for (int i = 0; i < sp->nx0 && pos < len; i++) {
+            double sc;
+            const char *u = plot_state_unit(sp->x0_name[i], 0, &sc);
+            if (sc == 1)
+                u = "";
+            else if (strcmp(u, "deg/s") == 0 && strcmp(tu, "s'") == 0)
+                u = "deg/s'";
+            pos += (size_t)snprintf(buf + pos, len - pos, "%s%s(0) = %.4g%s%s", i ? ", " : "",
+                                    sp->x0_name[i], sp->x0[i] * sc, *u ? " " : "", u);
+        }
+    } else {
+        /* the throttle dT is a plain number, a gust a speed, other inputs deflections
+         * (value_rule) */
+        int plain = strcmp(sp->input, "dT") == 0, g = cmdsim_is_gust(sp);
+        const char *u = g ? (us ? " ft/s" : " m/s") : plain ? "" : " deg";
+        double a = g || plain ? sp->amp : sp->amp * k;
+        if (sp->kind == SIM_DOUBLET)
+            snprintf(buf, len, "%s doublet %.4g%s for 2 x %g %s", sp->input, a, u, sp->width,
+                     tu);
+        else
+            snprintf(buf, len, "%s %s %.4g%s", sp->input, cmd_sim_kinds[sp->kind], a, u);
+    }
+}
+
+/* The unit of state name in sim's JSON (SI): a prime-system model's (time_unit_s > 0)
+ * velocities are fractions of U0 and its rates per unit s' = t U0/l (NCSL 287-76); else
+ * m/s or ft/s, rad/s, rad. */
+static const char *sim_unit(const struct model *mo, const char *name, int us)
+{
+    double sc;
+    const char *u = plot_state_unit(name, us, &sc);
+    if (strcmp(u, "deg") == 0)
+        return "rad";
+    if (strcmp(u, "deg/s") == 0)
+        return mo->time_unit_s > 0 ? "rad/s'" : "rad/s";
+    return mo->time_unit_s > 0 ? "U0" : u;
+}
+
+/* The unit of state name in sim's text table, where angles are in deg and rates in deg/s
+ * (deg/s' in a prime system), as a person types them; *scale from the SI value. */
+static const char *sim_text_unit(const struct model *mo, const char *name, int us,
+                                 double *scale)
+{
+    const char *u = plot_state_unit(name, us, scale);
+    if (strcmp(u, "deg/s") == 0 && mo->time_unit_s > 0)
+        return "deg/s'";
+    if (strcmp(u, "deg") == 0 || strcmp(u, "deg/s") == 0)
+        return u;
+    return mo->time_unit_s > 0 ? "U0" : u;
+}
+
+static int sim_nonlinear(struct cmd_ctx *c);
+
+/* sim KIND MODEL ... (sim nonlinear KIND ...: sim_nonlinear) */
+int cmd_sim(struct cmd_ctx *c)
+{
+    if (c->argc > 0 && strcmp(c->argv[0], "nonlinear") == 0)
+        return sim_nonlinear(c);
+    struct sim_spec sp;
+    int k = cmdsim_parse(c, c->argc, c->argv, &sp, NULL);
+    if (k < 0)
+        return -1;
+    const struct model *mo = &c->s->an->model[k];
+    /* a prime-system model runs in its own time s' = t U0/l: tmax, dt, the doublet width
+     * and every time printed are in s' */
+    int prime = mo->time_unit_s > 0;
+    const char *tu = prime ? "s'" : "s";
+    struct sim_result r;
+    char *err = NULL;
+    if (sim_run(mo, &sp, &r, &err)) {
+        cmd_fail(c, "%s", err);
+        free(err);
+        return -1;
+    }
+    int us = vehicle_get(c->s->veh, P_UNITS) == VU_US;
+    /* the result: JSON keeps its SI arrays (t, states, units); the time table "series"
+     * (deg, deg/s as a person types them) goes to JSON and CSV; text shows each state's
+     * peak and final value */
+    /* the arrays and the time table are for JSON and export (cmd_run_result runs the
+     * handler without c->cmd); text at the executor shows only the peaks and needs none of
+     * them (200001 points of 12 states would take hundreds of MB) */
+    int bulk = !c->cmd || c->o->json;
+    struct res *res = c->result = res_rec();
+    res_add(res, "model", NULL, RES_F_JSON, res_str(mo->name));
+    res_add(res, "kind", NULL, RES_F_JSON, res_str(cmd_sim_kinds[sp.kind]));
+    res_add(res, "dt", NULL, RES_F_JSON, res_num(sp.dt, 6));
+    res_add(res, "time_unit", NULL, RES_F_JSON, res_str(tu));
+    if (prime)
+        res_add(res, "time_unit_s", NULL, RES_F_JSON, res_num(mo->time_unit_s, 6));
+    struct res *t = res_add(res, "t", NULL, RES_F_JSON, res_list());
+    for (int i = 0; i < r.npts && bulk; i++)
+        res_push(t, res_num(r.t[i], 6));
+    struct res *st = res_add(res, "states", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r.n; j++) {
+        struct res *a = res_add(st, mo->state[j], NULL, 0, res_list());
+        for (int i = 0; i < r.npts && bulk; i++)
+            res_push(a, res_num(r.x[(size_t)i * r.n + j], 6));
+    }
+    /* JSON stays SI (rad, rad/s) and says so for every state */
+    struct res *un = res_add(res, "units", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r.n; j++)
+        res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
+    char d[256], b[40];
+    describe(&sp, tu, vehicle_get(c->s->veh, P_UNITS) == VU_US, d, sizeof d);
+    if (res) {
+        res_title(res, "%s: %s response of %s, %s; t = 0 to %g %s, dt = %g %s (%d points)",
+                  c->s->veh->name, cmd_sim_kinds[sp.kind], mo->name, d, r.t[r.npts - 1], tu,
+                  sp.dt, tu, r.npts);
+        if (prime)
+            res_caption(res, "prime system: time s' = t U0/l (1 s' = l/U0 = %s s), velocities "
+                             "in U0, rates per s'",
+                        out_num(b, sizeof b, mo->time_unit_s, 4));
+    }
+    struct res *pk = res_add(res, "peaks", NULL, RES_F_TEXT, res_table());
+    struct res *se = res_add(res, "series", NULL, RES_F_JSON, res_table());
+    if (!pk || !se) {
+        sim_free(&r);
+        return cmd_fail(c, "out of memory");
+    }
+    res_col(pk, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "peak", NULL, "peak", NULL, RES_C_NUM, 5, 0, 0);
+    res_col(pk, "t_peak", NULL, prime ? "t_peak s'" : "t_peak s", NULL, RES_C_NUM, 5, 1, 0);
+    res_col(pk, "final", NULL, "final", NULL, RES_C_NUM, 5, 0, 0);
+    res_col(se, "t", NULL, "t", tu, RES_C_NUM, 6, 0, 0);
+    double *scale = malloc(sizeof *scale * (size_t)(r.n ? r.n : 1));
+    if (!scale && res)
+        res->failed = 1;
+    for (int j = 0; j < r.n && scale; j++) {
+        int ip = 0;
+        for (int i = 1; i < r.npts; i++)
+            if (fabs(r.x[(size_t)i * r.n + j]) > fabs(r.x[(size_t)ip * r.n + j]))
+                ip = i;
+        const char *u = sim_text_unit(mo, mo->state[j], us, &scale[j]);
+        res_col(se, mo->state[j], NULL, mo->state[j], u, RES_C_NUM, 6, 0, 0);
+        res_row(pk);
+        res_set_str(pk, 0, mo->state[j]);
+        res_set_str(pk, 1, u);
+        res_set_num(pk, 2, r.x[(size_t)ip * r.n + j] * scale[j]);
+        res_set_num(pk, 3, r.t[ip]);
+        res_set_num(pk, 4, r.x[(size_t)(r.npts - 1) * r.n + j] * scale[j]);
+    }
+    for (int i = 0; i < r.npts && scale && bulk; i++) {
+        if (res_row(se) < 0)
+            break;
+        res_set_num(se, 0, r.t[i]);
+        for (int j = 0; j < r.n; j++)
+            res_set_num(se, j + 1, r.x[(size_t)i * r.n + j] * scale[j]);
+    }
+    free(scale);
+    sim_free(&r);
+    return 0;
+}
+
+/* ---- nonlinear responses (sim nonlinear, plot time nonlinear) ------------------------- */
+
+static const char *const nl_usage =
+    "sim nonlinear initial|step|impulse|doublet [lon|lat] ARGS... [tmax T] [dt DT]";
+static const char *const nl_plot_usage =
+    "plot time nonlinear initial|step|impulse|doublet [lon|lat] ARGS... [with linear] "
+    "[STATE...] [FILE]";
+
+/* The axis a state or input name belongs to: 1 lat (r beta p phi, dA dR, the winds v_w
+ * w_e), 0 lon (u w q theta, dE dT, u_w w_w w_n w_d), -1 neither. */
+static int nl_axis_of(const char *w)
+{
+    static const char *const lat[] = {"r", "beta", "p", "phi", "dA", "dR", "v_w", "w_e", NULL};
+    static const char *const lon[] = {"u",  "w",   "q",   "theta", "pow", "dE",
+                                      "dT", "u_w", "w_w", "w_n",   "w_d", NULL};
+    size_t n = strcspn(w, "=");
+    for (int i = 0; lat[i]; i++)
+        if (strlen(lat[i]) == n && strncmp(w, lat[i], n) == 0)
+            return 1;
+    for (int i = 0; lon[i]; i++)
+        if (strlen(lon[i]) == n && strncmp(w, lon[i], n) == 0)
+            return 0;
+    return -1;
+}
+
+int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case *nc,
+                    struct cmdsim_extra *ex)
+{
+    const char *usage = ex ? nl_plot_usage : nl_usage;
+    if (argc < 1) {
+        memset(&nc->sp, 0, sizeof nc->sp);
+        return cmd_fail(c, "missing response (usage: %s)", usage);
+    }
+    if (spec_kind(c, argv[0], &nc->sp, ex))
+        return -1;
+    int i = 1, ax = 1, lat = 1;
+    if (i < argc && (strcmp(argv[i], "lat") == 0 || strcmp(argv[i], "lon") == 0)) {
+        lat = argv[i][1] == 'a';
+        i++;
+    } else if (i < argc) {
+        ax = nl_axis_of(argv[i]); /* < 0: an error unless the axes couple (below) */
+        lat = ax != 0;
+    }
+    const struct vehicle *v = c->s->veh;
+    char *err = NULL;
+    if (nlsim_case_init(nc, v, lat, &err)) {
+        cmd_fail(c, "%s", err ? err : "out of memory");
+        free(err);
+        return -1;
+    }
+    if (nc->full && i > 1)
+        return cmd_fail(c, "%s trims with its wings not level ([trim] turn %g deg/s, beta %g "
+                           "deg): the axes couple and the response is in full12's states, not "
+                           "%s's (give no axis)",
+                        v->name, nc->turn * 180 / M_PI, nc->beta * 180 / M_PI, argv[1]);
+    if (!nc->full && ax < 0)
+        return cmd_fail(c, "'%s' is neither lon nor lat, nor a state or input of them "
+                           "(lat: r beta p phi, dA dR, winds v_w w_e; lon: u w q theta, "
+                           "dE dT, winds u_w w_w w_n w_d)",
+                        argv[1]);
+    const struct model *mo = nc->mo;
+    if (nc->sp.kind != SIM_INITIAL && i < argc && wind_named(argv[i]) &&
+        model_input(mo, argv[i]) < 0) {
+        if (nc->full)
+            return cmd_fail(c, "wind %s: with the wings not level the response is in full12's "
+                               "states, whose winds are w_n, w_e, w_d",
+                            argv[i]);
+        /* the winds with a part in this axis's states at the trim (nlsim_case_init) */
+        char list[64] = "";
+        const struct model *am = nlsim_axis_model(nc);
+        for (int k = am->m; k < mo->m; k++)
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k > am->m ? " " : "",
+                     mo->input[k]);
+        return cmd_fail(c, "wind %s has no part in the %s axis's states at the trim (the %s "
+                           "axis takes the winds %s)",
+                        argv[i], mo->name, mo->name, list);
+    }
+    if (nc->sp.kind == SIM_INITIAL ? parse_x0(c, mo, argc, argv, &i, &nc->sp, usage)
+                                   : parse_input(c, mo, argc, argv, &i, &nc->sp, usage))
+        return -1;
+    if (cmdsim_is_gust(&nc->sp))
+        nc->sp.gust_v = nc->V;
+    if (nlsim_case_defaults(nc, &err)) {
+        cmd_fail(c, "%s", err ? err : "out of memory");
+        free(err);
+        return -1;
+    }
+    if (spec_tail(c, mo, argc, argv, i, &nc->sp, ex, usage, mo->name))
+        return -1;
+    double npts = floor(nc->sp.tmax / nc->sp.dt + 1e-9) + 1;
+    if (!(nc->sp.dt <= nc->sp.tmax))
+        return cmd_fail(c, "dt (%g s) must not exceed tmax (%g s)", nc->sp.dt, nc->sp.tmax);
+    if (npts > SIM_MAX_POINTS)
+        return cmd_fail(c, "too many time points (%.10g; at most %d): raise dt or lower tmax",
+                        npts, SIM_MAX_POINTS);
+    return 0;
+}
+
+void cmdsim_vert_note(const struct nlsim_case *nc, int i, int greek, char *buf, size_t len)
+{
+    const struct nlsim_vertical *v = &nc->vert[i];
+    const char *th = greek ? "θ" : "theta", *ph = greek ? "φ" : "phi", *ps = greek ? "ψ" : "psi";
+    const char *deg = greek ? "°" : " deg";
+    char t[40], m[40];
+    out_num(t, sizeof t, v->t, 3);
+    const char *way = v->up > 0 ? "up" : "down", *sg = v->up > 0 ? "" : "-";
+    /* theta of the note is the attitude's; a lon or full12 response shows its change from
+     * the trim, which is at the vertical when that is 90 deg less the trim's theta */
+    char t0[40], rel[120] = "";
+    if (!nc->lat)
+        snprintf(rel, sizeof rel, ": trim %s%s + %s shown",
+                 out_num(t0, sizeof t0, nc->tr.x[RB_THETA] * 180 / M_PI, 3), deg, th);
+    if (v->miss == 0)
+        snprintf(buf, len, "the nose passes straight %s (%s = %s90%s%s) at t = %s s: %s goes "
+                           "on past it, %s and %s continuous (principal angles would jump "
+                           "180%s)",
+                 way, th, sg, deg, rel, t, th, ph, ps, deg);
+    else
+        snprintf(buf, len, "the nose comes within %s%s of straight %s (%s = %s90%s%s) at t = "
+                           "%s s: %s and %s swing through 180%s there, as Euler angles do",
+                 out_num(m, sizeof m, v->miss * 180 / M_PI, 2), deg, way, th, sg, deg, rel, t,
+                 ph, ps, deg);
+}
+
+void cmdsim_vert_notes(const struct nlsim_case *nc, struct res *r)
+{
+    char b[400];
+    int n = nc->nvert < NLS_MAX_VERT ? nc->nvert : NLS_MAX_VERT;
+    for (int i = 0; i < n && i < 4; i++) {
+        cmdsim_vert_note(nc, i, 0, b, sizeof b);
+        res_note(r, "%s", b);
+    }
+    if (nc->nvert > 4)
+        res_note(r, "and %d more passes or near misses of the vertical", nc->nvert - 4);
+}
+
+/* sim nonlinear KIND [lon|lat] ... */
+static int sim_nonlinear(struct cmd_ctx *c)
+{
+    static struct nlsim_case nc;
+    if (cmdsim_nl_parse(c, c->argc - 1, c->argv + 1, &nc, NULL))
+        return -1;
+    struct sim_result r;
+    char *err = NULL;
+    if (nlsim_case_run(&nc, &r, &err)) {
+        cmd_fail(c, "%s", err ? err : "out of memory");
+        free(err);
+        return -1;
+    }
+    const struct model *mo = nc.mo;
+    const struct sim_spec *sp = &nc.sp;
+    int us = nc.rm.us;
+    int bulk = !c->cmd || c->o->json;
+    struct res *res = c->result = res_rec();
+    res_add(res, "model", NULL, RES_F_JSON, res_str(mo->name));
+    res_add(res, "nonlinear", NULL, RES_F_JSON, res_bool(1));
+    res_add(res, "kind", NULL, RES_F_JSON, res_str(cmd_sim_kinds[sp->kind]));
+    res_add(res, "dt", NULL, RES_F_JSON, res_num(sp->dt, 6));
+    res_add(res, "time_unit", NULL, RES_F_JSON, res_str("s"));
+    res_add(res, "method", NULL, RES_F_JSON, res_str("dopri5"));
+    struct res *tj = res_add(res, "trim", NULL, RES_F_JSON, res_rec());
+    res_add(tj, "V", NULL, 0, res_num(nc.ts.V, 6));
+    res_add(tj, "h", NULL, 0, res_num(nc.ts.h, 6));
+    res_add(tj, "gamma_deg", NULL, 0, res_num(nc.ts.gamma * 180 / M_PI, 6));
+    res_add(tj, "phi_deg", NULL, 0, res_num(nc.tr.phi * 180 / M_PI, 6));
+    res_add(tj, "alpha_deg", NULL, 0, res_num(nc.tr.alpha * 180 / M_PI, 6));
+    res_add(tj, "theta_deg", NULL, 0, res_num(nc.tr.theta * 180 / M_PI, 6));
+    res_add(tj, "dE_deg", NULL, 0, res_num(nc.tr.u[RB_DE] * 180 / M_PI, 6));
+    res_add(tj, nc.rm.engine ? "throttle" : "thrust", NULL, 0, res_num(nc.tr.u[RB_DT], 6));
+    struct res *t = res_add(res, "t", NULL, RES_F_JSON, res_list());
+    for (int i = 0; i < r.npts && bulk; i++)
+        res_push(t, res_num(r.t[i], 6));
+    struct res *st = res_add(res, "states", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r.n; j++) {
+        struct res *a = res_add(st, mo->state[j], NULL, 0, res_list());
+        for (int i = 0; i < r.npts && bulk; i++)
+            res_push(a, res_num(r.x[(size_t)i * r.n + j], 6));
+    }
+    struct res *un = res_add(res, "units", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r.n; j++)
+        res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
+    char d[256], b[3][40];
+    describe(sp, "s", vehicle_get(c->s->veh, P_UNITS) == VU_US, d, sizeof d);
+    if (res) {
+        res_title(res, "%s: nonlinear %s response (%s%s), %s; t = 0 to %g s, dt = %g s (%d "
+                       "points)",
+                  c->s->veh->name, cmd_sim_kinds[sp->kind], mo->name, nc.full ? "" : " axis", d,
+                  r.t[r.npts - 1], sp->dt, r.npts);
+        res_caption(res, "the %s integrated by dopri5 (relative and absolute "
+                         "error 1e-9 per step) from the trim at V = %s %s, alpha %s deg, theta "
+                         "%s deg%s; perturbations from the trim%s, the states of the "
+                         "linearized %s model",
+                    nc.rm.lag ? "rigid body with the engine power lag (13 states)"
+                              : "12-state rigid body",
+                    out_num(b[0], 40, nc.ts.V, 6), us ? "ft/s" : "m/s",
+                    out_num(b[1], 40, nc.tr.alpha * 180 / M_PI, 6),
+                    out_num(b[2], 40, nc.tr.theta * 180 / M_PI, 6),
+                    !nc.full                       ? ""
+                    : nc.tr.xdot[RB_PSI] == 0 ? " in a steady sideslip"
+                                                   : " in a coordinated turn",
+                    nc.full ? "'s trajectory in body axes (xN, yE along and across its heading)"
+                            : " in stability axes",
+                    mo->name);
+    }
+    if (!nc.full && !nc.lat) /* the axis model lon without the altitude lon6 keeps */
+        cmd_lon_alt_note(res, &nc.lin.lon, &nc.lin.lon6);
+    struct res *pk = res_add(res, "peaks", NULL, RES_F_TEXT, res_table());
+    struct res *se = res_add(res, "series", NULL, RES_F_JSON, res_table());
+    if (!pk || !se) {
+        sim_free(&r);
+        return cmd_fail(c, "out of memory");
+    }
+    res_col(pk, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "peak", NULL, "peak", NULL, RES_C_NUM, 5, 0, 0);
+    res_col(pk, "t_peak", NULL, "t_peak s", NULL, RES_C_NUM, 5, 1, 0);
+    res_col(pk, "final", NULL, "final", NULL, RES_C_NUM, 5, 0, 0);
+    res_col(se, "t", NULL, "t", "s", RES_C_NUM, 6, 0, 0);
+    double scale[MODEL_MAX_N];
+    for (int j = 0; j < r.n; j++) {
+        int ip = 0;
+        for (int i = 1; i < r.npts; i++)
+            if (fabs(r.x[(size_t)i * r.n + j]) > fabs(r.x[(size_t)ip * r.n + j]))
+                ip = i;
+        const char *u = sim_text_unit(mo, mo->state[j], us, &scale[j]);
+        res_col(se, mo->state[j], NULL, mo->state[j], u, RES_C_NUM, 6, 0, 0);
+        res_row(pk);
+        res_set_str(pk, 0, mo->state[j]);
+        res_set_str(pk, 1, u);
+        res_set_num(pk, 2, r.x[(size_t)ip * r.n + j] * scale[j]);
+        res_set_num(pk, 3, r.t[ip]);
+        res_set_num(pk, 4, r.x[(size_t)(r.npts - 1) * r.n + j] * scale[j]);
+    }
+    for (int i = 0; i < r.npts && bulk; i++) {
+        if (res_row(se) < 0)
+            break;
+        res_set_num(se, 0, r.t[i]);
+        for (int j = 0; j < r.n; j++)
+            res_set_num(se, j + 1, r.x[(size_t)i * r.n + j] * scale[j]);
+    }
+    sim_free(&r);
+    cmdsim_vert_notes(&nc, res);
+    return 0;
+}
+
+/* ---- descriptor (listed in cmd.c's cmd_commands) ------------------------------------- */
+
+const struct cmd_desc cmd_desc_sim = {
+    .name = "sim",
+    .min_args = 2,
+    .max_args = -1,
+    .args = "initial MODEL STATE=VALUE... [tmax T] [dt DT]"
+            " | step|impulse MODEL INPUT [AMPLITUDE] [tmax T] [dt DT]"
+            " | doublet MODEL INPUT AMPLITUDE WIDTH [tmax T] [dt DT]"
+            " | nonlinear initial [AXIS] STATE=VALUE... [tmax T] [dt DT]"
+            " | nonlinear step|impulse [AXIS] INPUT [AMPLITUDE] [tmax T] [dt DT]"
+            " | nonlinear doublet [AXIS] INPUT AMPLITUDE WIDTH [tmax T] [dt DT]",
+    .usage = "sim initial|step|impulse|doublet MODEL ARGS... [tmax T] [dt DT]",
+    .summary = "Time response of a model to initial conditions, a step, an impulse or a doublet.",
+    .help = "initial MODEL STATE=VALUE...: the free response from initial conditions.\n"
+            "step|impulse MODEL INPUT [AMPLITUDE]: the response to a step or impulse of one\n"
+            "input (amplitude 1 unless given). doublet MODEL INPUT AMPLITUDE WIDTH: +AMPLITUDE\n"
+            "for WIDTH s, then -AMPLITUDE for WIDTH s. Angles (states, deflections) are in deg\n"
+            "and rates in deg/s unless suffixed rad or rad/s. tmax, dt and WIDTH are in s\n"
+            "(optional suffix s; s' for prime-system models) and default from the model's\n"
+            "slowest and fastest modes (tmax: 5 times the time to double of a divergence at\n"
+            "most). Prints each state's peak and final value in deg and\n"
+            "deg/s; JSON gives rad and rad/s and names them in \"units\", and its \"series\"\n"
+            "(what 'export csv FILE sim ...' writes) the time table in deg and deg/s.\n"
+            "INPUT may also be a gust u_w, v_w or w_w: wind along the model's axes in the\n"
+            "vehicle's speed unit, entering through the A column of the state u, v or beta, w\n"
+            "or alpha it acts on (the air-relative state is the state minus the wind); the\n"
+            "linearized full12, lon6, lat6 take the wind toward north, east, down as their\n"
+            "inputs w_n, w_e, w_d (also a speed).\n"
+            "nonlinear KIND [lon|lat] ...: the same responses of the vehicle's nonlinear\n"
+            "model (coefficient or tabulated vehicles): the 12-state rigid body (13 with an\n"
+            "engine power lag) trimmed as 'trim' does, integrated from the trim by dopri5\n"
+            "(Dormand-Prince 5(4), adaptive steps with error control, 1e-9 per step, the\n"
+            "output grid interpolated within them; a model too stiff to integrate in\n"
+            "2,000,000 steps stops with 'too stiff'), reported as perturbations from the trim\n"
+            "in the states of the stability-axis model linearized there (lat: r beta p phi;\n"
+            "lon: u w q theta, and pow, the engine power in %, with a power lag) on the same\n"
+            "time grid. The attitude is integrated as a quaternion, so the vertical is no\n"
+            "singularity: the Euler angles come out as a continuous track (phi and psi run\n"
+            "on past +-180 deg, theta past +-90 deg where the nose passes the vertical\n"
+            "itself), and a pass of the vertical, or a miss within 5 deg where phi and psi\n"
+            "swing through 180 deg, is a note with its time (JSON \"notes\"; the caption of\n"
+            "'plot time nonlinear'). The axis defaults from the first state or\n"
+            "input named; beta=B starts at sideslip B at the trim's airspeed and alpha; an\n"
+            "impulse starts from df/du x AMPLITUDE. A gust u_w, w_w (lon) or v_w (lat) is\n"
+            "the wind along the trim's stability axes, as the lon and lat models take it,\n"
+            "w_n, w_d (lon) and w_e (lat) the wind toward north, down and east: a wind fixed\n"
+            "in space (turned into earth axes through the trim's attitude), in the speed\n"
+            "unit; the linear response takes the same wind through its A matrix, and the two\n"
+            "agree to second order in the amplitude (in a turn full12 takes w_n, w_e along\n"
+            "and across the turning heading: a wind turning with it, not the same input, so\n"
+            "'with linear' refuses them there). 'plot time nonlinear ... with linear'\n"
+            "draws the linear response over it. Where the forces depend on the altitude (a\n"
+            "tabulated vehicle in an atmosphere: the F-16), the lon axis's model holds h at\n"
+            "the trim's, which lon6 keeps: a note says how far their pairs and real roots\n"
+            "are apart (doc/theory.md §9). The trim is at the vehicle's flight\n"
+            "condition ([flight] V, [trim] h, gamma, beta, turn); in a turn or a sideslip\n"
+            "there is no axis: the perturbations from the trim's trajectory are in full12's\n"
+            "states. JSON has sim's keys and \"nonlinear\": true, \"method\" and \"trim\" (V,\n"
+            "h, gamma_deg, phi_deg, alpha_deg, theta_deg, dE_deg, thrust or throttle).",
+    .examples = (const char *const[]){"sim initial lat beta=5", "sim initial dr beta=0.02rad r=0 tmax 20s",
+                                      "sim step lat dR 1deg", "sim impulse dr dR", "sim step lat v_w 1 tmax 60",
+                                      "sim doublet lat dA 2deg 1 tmax 30 dt 0.05",
+                                      "sim nonlinear initial lat beta=5deg tmax 20",
+                                      "sim nonlinear doublet dE 2deg 1 tmax 10",
+                                      "sim nonlinear step lat v_w 5 tmax 20", NULL},
+    .run = cmd_sim,
+    .flags = CMD_NEEDS_VEHICLE | CMD_RESULT,
+};

@@ -1,0 +1,51 @@
+/* cmd_sim.h - the words of a time response as 'sim' and 'plot time' take them: "KIND MODEL
+ * ARGS... [tmax T] [dt DT]" into a core/sim.h spec, "KIND [lon|lat] ARGS..." into a
+ * core/nlsim.h case (the vehicle trimmed and linearized), and the notes on a nonlinear
+ * response's passes of the vertical (cmd_sim.c). */
+#ifndef SPLANE_CMD_CMD_SIM_H
+#define SPLANE_CMD_CMD_SIM_H
+
+#include "cmd/cmd.h"
+#include "core/nlsim.h"
+#include "core/sim.h"
+#include "plot/plots.h"
+
+#include <stddef.h>
+
+/* What follows the simulation spec on a plot command. */
+struct cmdsim_extra {
+    char with[PLOT_MAX_SERIES - 1][MODEL_NAME_MAX]; /* approximations named after 'with' */
+    int nwith;                                      /* -1: not given */
+    const char *states[MODEL_MAX_N];                /* states to plot */
+    int nstates;                                    /* how many of them */
+    const char *file;                               /* output file or NULL */
+};
+
+/* Parses "KIND MODEL ARGS... [tmax T] [dt DT]" from argv into *sp (tmax and dt default from
+ * the model's modes); for plots (ex != NULL) also "with M,M", state names and a file into
+ * *ex. Returns the model's index in the session's analysis, or -1 with c->err. */
+int cmdsim_parse(struct cmd_ctx *c, int argc, char **argv, struct sim_spec *sp,
+                 struct cmdsim_extra *ex);
+
+/* Parses "KIND [lon|lat] ARGS... [tmax T] [dt DT]" (and for plots, ex != NULL, "with
+ * linear", states and a file) into nc->sp and *ex, setting up the case of the session's
+ * vehicle (nlsim_case_init: its rigid body trimmed and linearized; the axis from the word
+ * lon or lat, else from the first state or input named). 0, or -1 with c->err. */
+int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case *nc,
+                    struct cmdsim_extra *ex);
+
+/* Whether the spec's input is a gust (core/sim.h), not one of the model's inputs, or a wind
+ * input w_n w_e w_d (a speed). */
+int cmdsim_is_gust(const struct sim_spec *sp);
+
+/* The note on the i-th pass or near miss of the vertical of nc's response into buf: theta
+ * through 90 deg (the Euler angles go on past it, continuous) or near it (phi and psi swing
+ * through about 180 deg there, as the Euler angles do near their singularity; Stevens &
+ * Lewis §1.3); greek: the plot's symbols. */
+void cmdsim_vert_note(const struct nlsim_case *nc, int i, int greek, char *buf, size_t len);
+
+/* The notes on the vertical of nc's response on the record r (text and JSON "notes"): one a
+ * pass or near miss, at most 4, then their count. */
+void cmdsim_vert_notes(const struct nlsim_case *nc, struct res *r);
+
+#endif
