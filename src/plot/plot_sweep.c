@@ -103,33 +103,42 @@ static void val_text(char *buf, size_t len, double x)
 
 /* ---- the root locus -------------------------------------------------------------------- */
 
-int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_sweep_in *in,
-               long *left_out, char **err)
+/* The frame of a locus plot: the plot area inside the canvas (pixels; characters for a text
+ * plot, whose character is taken twice as tall as wide) and the view of the roots. */
+struct locus_frame {
+    int simple;             /* a text plot (gnuplot's dumb terminal) */
+    double W, H;            /* the canvas */
+    double cw, ch;          /* a character's width and height */
+    double x0, x1, y0, y1;  /* the plot area */
+    struct plot_view v;     /* the axes' ranges */
+};
+
+/* The labels placed so far on a locus (plot_place_label keeps them apart) and the points
+ * they must not cover, in the plot area's units. */
+struct locus_labels {
+    struct plot_box placed[512];
+    int np;
+    double pts[1024][2];
+    int npts;
+};
+
+/* The frame of the locus of r on po: every drawn point in view, equal scales. */
+static void locus_frame(const struct plot_out *po, const struct sweep_result *r,
+                        struct locus_frame *f)
 {
-    const struct sweep_result *r = in->r;
-    if (!r || r->nbranch < 1 || r->n < 2)
-        return err_set(err, "plot locus: nothing to draw");
     int simple = po->type == PT_DUMB;
-    int n = r->n, st = line_stride(n);
-    *left_out = 0;
-    static size_t evl[64];
-    static char evt[64][64];
-    static double evx[64][5];
-    int nevent_marks = 0;
-    (void)evl;
-    plot_terminal(sb, po);
-    const char *tu = in->prime ? "s'" : "s";
-    /* the view: every drawn point, equal scales */
-    double W = po->width, H = po->height;
-    double cw = simple ? 1 : po->type == PT_PDF ? 5.2 : 6.3, ch = simple ? 2 : po->type == PT_PDF ? 11 : 14;
+    f->simple = simple;
+    f->W = po->width, f->H = po->height;
+    f->cw = simple ? 1 : po->type == PT_PDF ? 5.2 : 6.3;
+    f->ch = simple ? 2 : po->type == PT_PDF ? 11 : 14;
     if (simple)
-        H *= 2; /* a character is twice as tall as wide */
-    double x0 = simple ? 10 : 78, x1 = W - (simple ? 2 : 230), y0 = simple ? 6 : 4.2 * ch + 40,
-           y1 = H - (simple ? 4 : 3.2 * ch);
-    double aspect = (x1 - x0) / (y1 - y0);
+        f->H *= 2; /* a character is twice as tall as wide */
+    f->x0 = simple ? 10 : 78, f->x1 = f->W - (simple ? 2 : 230);
+    f->y0 = simple ? 6 : 4.2 * f->ch + 40, f->y1 = f->H - (simple ? 4 : 3.2 * f->ch);
+    double aspect = (f->x1 - f->x0) / (f->y1 - f->y0);
     double xmin = 0, xmax = 0, ymax = 0;
     for (int b = 0; b < r->nbranch; b++)
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < r->n; i++) {
             double re = r->branch[b].re[i], im = r->branch[b].im[i];
             if (!ok(re) || !ok(im))
                 continue;
@@ -138,9 +147,15 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
             ymax = fmax(ymax, fabs(im));
         }
     double bx[2] = {xmin, xmax}, by[2] = {ymax, -ymax};
-    struct plot_view v;
-    plot_splane_view(bx, by, 2, aspect, &v);
-    /* data: one block per branch, the start and end markers, the current roots */
+    plot_splane_view(bx, by, 2, aspect, &f->v);
+}
+
+/* The data blocks of the branches ($b0, $b1, ...: a line broken where the model is missing
+ * or a value is not plottable, counted in *left_out) and their first and last points where
+ * their model exists ($start, $end). */
+static void locus_branches(struct strbuf *sb, const struct sweep_result *r, long *left_out)
+{
+    int n = r->n, st = line_stride(n);
     for (int b = 0; b < r->nbranch; b++) {
         sb_printf(sb, "$b%d << EOD\n", b);
         int prev = 0, broken = 0;
@@ -180,7 +195,14 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
         if (ok(r->branch[b].re[l]) && ok(r->branch[b].im[l]))
             sb_printf(sb, "%.8g %.8g\n", r->branch[b].re[l], r->branch[b].im[l]);
     }
-    sb_printf(sb, "EOD\n$cur << EOD\n");
+    sb_printf(sb, "EOD\n");
+}
+
+/* The block of the roots now ($cur, a pair's both members); their count (a pair once). */
+static int locus_current(struct strbuf *sb, const struct plot_sweep_in *in)
+{
+    const struct sweep_result *r = in->r;
+    sb_printf(sb, "$cur << EOD\n");
     int ncur = 0;
     for (int m = 0; m < r->nmodel; m++) {
         const struct modes *ms = in->cur_modes[m];
@@ -195,8 +217,14 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
         }
     }
     sb_printf(sb, "EOD\n");
-    /* the zeta rays of the Dutch-roll minimums (MIL-F-8785C 3.3.1.1 Table VI) */
-    double L = 4 * fmax(-v.xl, fmax(v.yr, v.xr - v.xl));
+    return ncur;
+}
+
+/* The block of the zeta rays of the Dutch-roll minimums ($z; MIL-F-8785C 3.3.1.1 Table VI),
+ * long enough to leave the view. */
+static void locus_rays(struct strbuf *sb, const struct plot_view *v)
+{
+    double L = 4 * fmax(-v->xl, fmax(v->yr, v->xr - v->xl));
     static const double zr[] = {0.08, 0.19};
     sb_printf(sb, "$z << EOD\n");
     for (int k = 0; k < 2; k++) {
@@ -204,17 +232,25 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
         sb_printf(sb, "%.6g %.6g\n0 0\n%.6g %.6g\n\n", -zr[k] * L, w * L, -zr[k] * L, -w * L);
     }
     sb_printf(sb, "EOD\n");
+}
+
+/* The title, the margins, the ranges and the axes' labels (time unit tu), and the key, grid
+ * and unstable half-plane of the frame. */
+static void locus_axes(struct strbuf *sb, const struct plot_sweep_in *in,
+                       const struct locus_frame *f, const char *tu)
+{
+    const struct plot_view *v = &f->v;
     sb_printf(sb, "set title ");
     plot_quote(sb, in->title);
     sb_printf(sb, "\n");
-    if (simple)
+    if (f->simple)
         sb_printf(sb, "set lmargin %d\nset rmargin %d\nset tmargin 2\nset bmargin 7\n",
-                  (int)x0, (int)(W - x1));
+                  (int)f->x0, (int)(f->W - f->x1));
     else
         sb_printf(sb, "set lmargin at screen %.5f\nset rmargin at screen %.5f\n"
                       "set bmargin at screen %.5f\nset tmargin at screen %.5f\n",
-                  x0 / W, x1 / W, y0 / H, y1 / H);
-    sb_printf(sb, "set xrange [%.6g:%.6g]\nset yrange [%.6g:%.6g]\n", v.xl, v.xr, v.yl, v.yr);
+                  f->x0 / f->W, f->x1 / f->W, f->y0 / f->H, f->y1 / f->H);
+    sb_printf(sb, "set xrange [%.6g:%.6g]\nset yrange [%.6g:%.6g]\n", v->xl, v->xr, v->yl, v->yr);
     char xl[64], yl[64];
     snprintf(xl, sizeof xl, "real part σ (1/%s)", tu);
     snprintf(yl, sizeof yl, "imaginary part ω (rad/%s)", tu);
@@ -223,119 +259,156 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
     sb_printf(sb, "\nset ylabel ");
     plot_quote(sb, yl);
     sb_printf(sb, "\n");
-    if (simple) {
+    if (f->simple) {
         sb_printf(sb, "set key below\nset yzeroaxis lt 0\nset xzeroaxis lt 0\n");
-    } else {
-        sb_printf(sb, "set key at screen %.5f,%.5f left top Left reverse box opaque samplen 2.5 "
-                      "spacing 1.15 font ',9'\n",
-                  (x1 + 12) / W, y1 / H);
-        sb_printf(sb, "set object 1 rect from 0,%.6g to %.6g,%.6g behind fc rgb '#fde8e8' fs "
-                      "solid 1.0 noborder\n",
-                  v.yl, v.xr, v.yr);
-        sb_printf(sb, "set grid xtics ytics lc rgb '#e0e0e0' lt 1\n"
-                      "set yzeroaxis lt 1 lc rgb '#404040' lw 1.2\n"
-                      "set xzeroaxis lt 1 lc rgb '#a0a0a0' lw 0.8\n"
-                      "set style textbox opaque noborder margins 0.5,0.5\n");
-        /* the parameter's value along the full model's branches, labels placed apart */
-        double sx = (x1 - x0) / (v.xr - v.xl), sy = (y1 - y0) / (v.yr - v.yl);
-        static struct plot_box placed[512];
-        static double pts[1024][2];
-        int np = 0, npts = 0;
-        for (int b = 0; b < r->nbranch && npts < 1000; b++) {
-            pts[npts][0] = (r->branch[b].re[0] - v.xl) * sx;
-            pts[npts++][1] = (r->branch[b].im[0] - v.yl) * sy;
-            pts[npts][0] = (r->branch[b].re[n - 1] - v.xl) * sx;
-            pts[npts++][1] = (r->branch[b].im[n - 1] - v.yl) * sy;
-        }
-        static const double fr[] = {0.25, 0.5, 0.75};
-        int nlab = 0;
-        for (int b = 0; b < r->nbranch; b++) {
-            if (!in->full[r->branch[b].model])
-                continue;
-            for (int k = 0; k < 3 && np < 500; k++) {
-                int i = (int)lround(fr[k] * (n - 1));
-                double re = r->branch[b].re[i], im = r->branch[b].im[i];
-                if (im < 0 || !ok(re) || !ok(im) || re < v.xl || re > v.xr || im > v.yr)
-                    continue;
-                /* a real root drawn twice (both members of a split on the axis) once */
-                char t[40];
-                val_text(t, sizeof t, r->value[i]);
-                double rx = (re - v.xl) * sx, ry = (im - v.yl) * sy;
-                struct plot_box bx2;
-                int off = plot_place_label(placed, np, (const double(*)[2])pts, npts, 4, rx, ry,
-                                           tlen(t) * cw * 0.9, ch * 0.9, x1 - x0, y1 - y0, &bx2);
-                placed[np++] = bx2;
-                const char *col = LCOL[branch_color(in, b)];
-                sb_printf(sb, "set object %d circle at %.6g,%.6g size screen 0.0035 front fc rgb "
-                              "'%s' fs solid noborder\n",
-                          10 + nlab, re, im, col);
-                sb_printf(sb, "set label %d '%s' at %.6g,%.6g left tc rgb '%s' font ',8' boxed "
-                              "front\n",
-                          10 + nlab, t, v.xl + bx2.x / sx, v.yl + (bx2.y + bx2.h / 2) / sy, col);
-                if (off)
-                    sb_printf(sb, "set arrow from %.6g,%.6g to %.6g,%.6g nohead lw 0.5 lc rgb "
-                                  "'%s'\n",
-                              v.xl + (bx2.x + bx2.w / 2) / sx,
-                              v.yl + (bx2.y > ry ? bx2.y : bx2.y + bx2.h) / sy, re, im, col);
-                nlab++;
-            }
-        }
-        /* the breakaway and break-in points of the full models' events: a cross on the
-         * real axis, the value in a label below it */
-        sb_printf(sb, "$ev << EOD\n");
-        int nev = 0;
-        for (int q = 0; q < r->nevent && np < 500 && nev < 64; q++) {
-            const struct sweep_event *e = &r->event[q];
-            if (e->kind != SWEEP_EV_CHARACTER || !in->full[r->branch[e->branch].model] ||
-                r->branch[e->branch].im[e->from_complex ? e->point - 1 : e->point] <= 0)
-                continue;
-            const struct sweep_branch *br = &r->branch[e->branch];
-            double re = e->from_complex ? br->re[e->point - 1] : br->re[e->point];
-            if (!ok(re))
-                continue;
-            sb_printf(sb, "%.8g 0\n", re);
-            char t[64];
-            snprintf(t, sizeof t, "%s = %.4g", in->param, e->value);
-            double rx = (re - v.xl) * sx, ry = (0 - v.yl) * sy;
-            struct plot_box bx2;
-            plot_place_label(placed, np, (const double(*)[2])pts, npts, 5, rx,
-                             ry - 2.2 * ch, tlen(t) * cw * 0.9, ch * 0.9, x1 - x0, y1 - y0, &bx2);
-            placed[np++] = bx2;
-            evl[nev] = sb->len; /* the labels go after the block */
-            snprintf(evt[nev], sizeof evt[nev], "%s", t);
-            evx[nev][0] = v.xl + (bx2.x + bx2.w / 2) / sx;
-            evx[nev][1] = v.yl + (bx2.y > ry ? bx2.y : bx2.y + bx2.h) / sy;
-            evx[nev][2] = v.xl + bx2.x / sx;
-            evx[nev][3] = v.yl + (bx2.y + bx2.h / 2) / sy;
-            evx[nev][4] = re;
-            nev++;
-        }
-        sb_printf(sb, "EOD\n");
-        nevent_marks = nev;
-        for (int k = 0; k < nev; k++) {
-            sb_printf(sb, "set arrow from %.6g,%.6g to %.6g,0 nohead lw 0.6 lc rgb '#303030'\n",
-                      evx[k][0], evx[k][1], evx[k][4]);
-            sb_printf(sb, "set label ");
-            plot_quote(sb, evt[k]);
-            sb_printf(sb, " at %.6g,%.6g left tc rgb '#202020' font ',8' boxed front\n",
-                      evx[k][2], evx[k][3]);
-        }
-        /* the caption */
-        char cap[400];
-        snprintf(cap, sizeof cap, "Lines: the roots as %s goes from %.4g to %.4g%s%s (○ start, ● "
-                 "end; dots: %s at 1/4, 1/2, 3/4 of the sweep; ×: a pair splits or forms). Dashed rays:",
-                 in->param, r->value[0], r->value[n - 1], *in->unit ? " " : "", in->unit,
-                 in->param);
-        sb_printf(sb, "set label ");
-        plot_quote(sb, cap);
-        sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", (1.9 * ch) / H);
-        snprintf(cap, sizeof cap, "ζ = 0.08 and 0.19, the MIL-F-8785C Level 1 Dutch-roll minimum "
-                 "damping (3.3.1.1, Table VI: Cat B and C; Cat A). Shaded: unstable.%s",
-                 ncur ? " ◇: the roots now." : "");
-        sb_printf(sb, "set label ");
-        plot_quote(sb, cap);
-        sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", (0.7 * ch) / H);
+        return;
     }
+    sb_printf(sb, "set key at screen %.5f,%.5f left top Left reverse box opaque samplen 2.5 "
+                  "spacing 1.15 font ',9'\n",
+              (f->x1 + 12) / f->W, f->y1 / f->H);
+    sb_printf(sb, "set object 1 rect from 0,%.6g to %.6g,%.6g behind fc rgb '#fde8e8' fs "
+                  "solid 1.0 noborder\n",
+              v->yl, v->xr, v->yr);
+    sb_printf(sb, "set grid xtics ytics lc rgb '#e0e0e0' lt 1\n"
+                  "set yzeroaxis lt 1 lc rgb '#404040' lw 1.2\n"
+                  "set xzeroaxis lt 1 lc rgb '#a0a0a0' lw 0.8\n"
+                  "set style textbox opaque noborder margins 0.5,0.5\n");
+}
+
+/* The parameter's value at 1/4, 1/2 and 3/4 of the sweep along the full models' branches:
+ * a dot and a label each, placed apart from each other and from the branches' ends (into
+ * lb, which starts empty). */
+static void locus_values(struct strbuf *sb, const struct plot_sweep_in *in,
+                         const struct locus_frame *f, struct locus_labels *lb)
+{
+    const struct sweep_result *r = in->r;
+    const struct plot_view *v = &f->v;
+    int n = r->n;
+    double sx = (f->x1 - f->x0) / (v->xr - v->xl), sy = (f->y1 - f->y0) / (v->yr - v->yl);
+    lb->np = lb->npts = 0;
+    for (int b = 0; b < r->nbranch && lb->npts < 1000; b++) {
+        lb->pts[lb->npts][0] = (r->branch[b].re[0] - v->xl) * sx;
+        lb->pts[lb->npts++][1] = (r->branch[b].im[0] - v->yl) * sy;
+        lb->pts[lb->npts][0] = (r->branch[b].re[n - 1] - v->xl) * sx;
+        lb->pts[lb->npts++][1] = (r->branch[b].im[n - 1] - v->yl) * sy;
+    }
+    static const double fr[] = {0.25, 0.5, 0.75};
+    int nlab = 0;
+    for (int b = 0; b < r->nbranch; b++) {
+        if (!in->full[r->branch[b].model])
+            continue;
+        for (int k = 0; k < 3 && lb->np < 500; k++) {
+            int i = (int)lround(fr[k] * (n - 1));
+            double re = r->branch[b].re[i], im = r->branch[b].im[i];
+            if (im < 0 || !ok(re) || !ok(im) || re < v->xl || re > v->xr || im > v->yr)
+                continue;
+            /* a real root drawn twice (both members of a split on the axis) once */
+            char t[40];
+            val_text(t, sizeof t, r->value[i]);
+            double rx = (re - v->xl) * sx, ry = (im - v->yl) * sy;
+            struct plot_box bx2;
+            int off = plot_place_label(lb->placed, lb->np, (const double(*)[2])lb->pts, lb->npts,
+                                       4, rx, ry, tlen(t) * f->cw * 0.9, f->ch * 0.9,
+                                       f->x1 - f->x0, f->y1 - f->y0, &bx2);
+            lb->placed[lb->np++] = bx2;
+            const char *col = LCOL[branch_color(in, b)];
+            sb_printf(sb, "set object %d circle at %.6g,%.6g size screen 0.0035 front fc rgb "
+                          "'%s' fs solid noborder\n",
+                      10 + nlab, re, im, col);
+            sb_printf(sb, "set label %d '%s' at %.6g,%.6g left tc rgb '%s' font ',8' boxed "
+                          "front\n",
+                      10 + nlab, t, v->xl + bx2.x / sx, v->yl + (bx2.y + bx2.h / 2) / sy, col);
+            if (off)
+                sb_printf(sb, "set arrow from %.6g,%.6g to %.6g,%.6g nohead lw 0.5 lc rgb "
+                              "'%s'\n",
+                          v->xl + (bx2.x + bx2.w / 2) / sx,
+                          v->yl + (bx2.y > ry ? bx2.y : bx2.y + bx2.h) / sy, re, im, col);
+            nlab++;
+        }
+    }
+}
+
+/* The breakaway and break-in points of the full models' events ($ev): a cross on the real
+ * axis, the value in a label below it joined to it, placed apart from those of lb. Returns
+ * their count. */
+static int locus_events(struct strbuf *sb, const struct plot_sweep_in *in,
+                        const struct locus_frame *f, struct locus_labels *lb)
+{
+    const struct sweep_result *r = in->r;
+    const struct plot_view *v = &f->v;
+    double sx = (f->x1 - f->x0) / (v->xr - v->xl), sy = (f->y1 - f->y0) / (v->yr - v->yl);
+    static char evt[64][64];
+    static double evx[64][5];
+    sb_printf(sb, "$ev << EOD\n");
+    int nev = 0;
+    for (int q = 0; q < r->nevent && lb->np < 500 && nev < 64; q++) {
+        const struct sweep_event *e = &r->event[q];
+        if (e->kind != SWEEP_EV_CHARACTER || !in->full[r->branch[e->branch].model] ||
+            r->branch[e->branch].im[e->from_complex ? e->point - 1 : e->point] <= 0)
+            continue;
+        const struct sweep_branch *br = &r->branch[e->branch];
+        double re = e->from_complex ? br->re[e->point - 1] : br->re[e->point];
+        if (!ok(re))
+            continue;
+        sb_printf(sb, "%.8g 0\n", re);
+        char t[64];
+        snprintf(t, sizeof t, "%s = %.4g", in->param, e->value);
+        double rx = (re - v->xl) * sx, ry = (0 - v->yl) * sy;
+        struct plot_box bx2;
+        plot_place_label(lb->placed, lb->np, (const double(*)[2])lb->pts, lb->npts, 5, rx,
+                         ry - 2.2 * f->ch, tlen(t) * f->cw * 0.9, f->ch * 0.9, f->x1 - f->x0,
+                         f->y1 - f->y0, &bx2);
+        lb->placed[lb->np++] = bx2;
+        /* the labels go after the block */
+        snprintf(evt[nev], sizeof evt[nev], "%s", t);
+        evx[nev][0] = v->xl + (bx2.x + bx2.w / 2) / sx;
+        evx[nev][1] = v->yl + (bx2.y > ry ? bx2.y : bx2.y + bx2.h) / sy;
+        evx[nev][2] = v->xl + bx2.x / sx;
+        evx[nev][3] = v->yl + (bx2.y + bx2.h / 2) / sy;
+        evx[nev][4] = re;
+        nev++;
+    }
+    sb_printf(sb, "EOD\n");
+    for (int k = 0; k < nev; k++) {
+        sb_printf(sb, "set arrow from %.6g,%.6g to %.6g,0 nohead lw 0.6 lc rgb '#303030'\n",
+                  evx[k][0], evx[k][1], evx[k][4]);
+        sb_printf(sb, "set label ");
+        plot_quote(sb, evt[k]);
+        sb_printf(sb, " at %.6g,%.6g left tc rgb '#202020' font ',8' boxed front\n", evx[k][2],
+                  evx[k][3]);
+    }
+    return nev;
+}
+
+/* The two caption lines under the plot: what the lines and markers are, and the rays
+ * (ncur: whether the roots now are drawn). */
+static void locus_caption(struct strbuf *sb, const struct plot_sweep_in *in,
+                          const struct locus_frame *f, int ncur)
+{
+    const struct sweep_result *r = in->r;
+    char cap[400];
+    snprintf(cap, sizeof cap, "Lines: the roots as %s goes from %.4g to %.4g%s%s (○ start, ● "
+             "end; dots: %s at 1/4, 1/2, 3/4 of the sweep; ×: a pair splits or forms). Dashed rays:",
+             in->param, r->value[0], r->value[r->n - 1], *in->unit ? " " : "", in->unit,
+             in->param);
+    sb_printf(sb, "set label ");
+    plot_quote(sb, cap);
+    sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", (1.9 * f->ch) / f->H);
+    snprintf(cap, sizeof cap, "ζ = 0.08 and 0.19, the MIL-F-8785C Level 1 Dutch-roll minimum "
+             "damping (3.3.1.1, Table VI: Cat B and C; Cat A). Shaded: unstable.%s",
+             ncur ? " ◇: the roots now." : "");
+    sb_printf(sb, "set label ");
+    plot_quote(sb, cap);
+    sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", (0.7 * f->ch) / f->H);
+}
+
+/* The plot command: the rays, a line per branch (a full model's solid, an approximation's
+ * dashed; one key entry per group), the start and end markers, the events' crosses (nev)
+ * and the roots now (ncur). */
+static void locus_plot(struct strbuf *sb, const struct plot_sweep_in *in, int simple, int nev,
+                       int ncur)
+{
+    const struct sweep_result *r = in->r;
     sb_printf(sb, "plot ");
     if (!simple)
         sb_printf(sb, "$z u 1:2 w l dt 2 lw 1.2 lc rgb '#d08020' t 'ζ = 0.08, 0.19', \\\n     ");
@@ -356,6 +429,7 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
             sb_printf(sb, "notitle");
         }
     }
+    int n = r->n;
     char t1[80], t2[80];
     snprintf(t1, sizeof t1, "%s = %.4g%s%s (start)", in->param, r->value[0], *in->unit ? " " : "",
              in->unit);
@@ -372,7 +446,7 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
         sb_printf(sb, ", \\\n     $end u 1:2 w p pt 7 ps 1.2 lc rgb '#202020' t ");
         plot_quote(sb, t2);
     }
-    if (nevent_marks > 0)
+    if (nev > 0)
         sb_printf(sb, ", \\\n     $ev u 1:2 w p pt 2 ps 1.6 lw 2 lc rgb '#000000' t 'split or "
                       "coalescence'");
     if (ncur && in->has_cur) {
@@ -382,6 +456,31 @@ int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_s
         plot_quote(sb, t3);
     }
     sb_printf(sb, "\n");
+}
+
+int plot_locus(struct strbuf *sb, const struct plot_out *po, const struct plot_sweep_in *in,
+               long *left_out, char **err)
+{
+    const struct sweep_result *r = in->r;
+    if (!r || r->nbranch < 1 || r->n < 2)
+        return err_set(err, "plot locus: nothing to draw");
+    *left_out = 0;
+    plot_terminal(sb, po);
+    struct locus_frame f;
+    locus_frame(po, r, &f);
+    /* data: one block per branch, the start and end markers, the current roots, the rays */
+    locus_branches(sb, r, left_out);
+    int ncur = locus_current(sb, in);
+    locus_rays(sb, &f.v);
+    locus_axes(sb, in, &f, in->prime ? "s'" : "s");
+    int nev = 0;
+    if (!f.simple) {
+        static struct locus_labels lb;
+        locus_values(sb, in, &f, &lb);
+        nev = locus_events(sb, in, &f, &lb);
+        locus_caption(sb, in, &f, ncur);
+    }
+    locus_plot(sb, in, f.simple, nev, ncur);
     return 0;
 }
 
