@@ -541,23 +541,38 @@ static const char *q_label(const char *q, const char *tu, char *buf, size_t len)
     return buf;
 }
 
-int plot_sweep_q(struct strbuf *sb, const struct plot_out *po, const struct plot_sweep_in *in,
-                 long *left_out, char **err)
+/* What the data blocks of a plot of quantities hold: per quantity whether any branch has a
+ * value (have), per branch (bhave), and the values' range. */
+struct sweepq_data {
+    int have[6];
+    unsigned char bhave[6][ANALYSIS_MAX_MODELS * MODEL_MAX_N];
+    double qlo[6], qhi[6];
+};
+
+/* The layout of the panels (one per quantity, stacked; pixels, or characters for a text
+ * plot) and the sweep's range. */
+struct sweepq_frame {
+    int simple;                 /* a text plot (gnuplot's dumb terminal) */
+    double H, ch;               /* the canvas's height, a character's */
+    double top, bottom, keyw;   /* the margins above and below the panels, the key's width */
+    double ph;                  /* a panel's height */
+    double lo, hi;              /* the swept values' range */
+    const char *tu;             /* the time unit, "s" or "s'" */
+    char xl[80];                /* the parameter's axis label */
+};
+
+/* The data blocks $qI_B of quantity I of branch B against the parameter (a line broken where
+ * the model is missing or the value undefined; a pair drawn by its upper member), and what
+ * they hold into *d. */
+static void sweepq_blocks(struct strbuf *sb, const struct plot_sweep_in *in,
+                          struct sweepq_data *d)
 {
     const struct sweep_result *r = in->r;
-    if (!r || in->nquant < 1 || in->nquant > 6)
-        return err_set(err, "plot sweep: 1 to 6 quantities");
-    int simple = po->type == PT_DUMB, n = r->n, st = line_stride(n);
-    *left_out = 0;
-    plot_terminal(sb, po);
-    const char *tu = in->prime ? "s'" : "s";
-    int have[6] = {0};
-    static unsigned char bhave[6][ANALYSIS_MAX_MODELS * MODEL_MAX_N];
-    static double qlo[6], qhi[6];
-    memset(bhave, 0, sizeof bhave);
+    int n = r->n, st = line_stride(n);
+    memset(d, 0, sizeof *d);
     for (int qi = 0; qi < 6; qi++) {
-        qlo[qi] = INFINITY;
-        qhi[qi] = -INFINITY;
+        d->qlo[qi] = INFINITY;
+        d->qhi[qi] = -INFINITY;
     }
     for (int qi = 0; qi < in->nquant; qi++)
         for (int b = 0; b < r->nbranch; b++) {
@@ -574,10 +589,10 @@ int plot_sweep_q(struct strbuf *sb, const struct plot_out *po, const struct plot
                 if (ok(x)) {
                     sb_printf(sb, "%.8g %.8g\n", r->value[i], x);
                     gap = 0;
-                    have[qi] = 1;
-                    bhave[qi][b] = 1;
-                    qlo[qi] = fmin(qlo[qi], x);
-                    qhi[qi] = fmax(qhi[qi], x);
+                    d->have[qi] = 1;
+                    d->bhave[qi][b] = 1;
+                    d->qlo[qi] = fmin(d->qlo[qi], x);
+                    d->qhi[qi] = fmax(d->qhi[qi], x);
                 } else if (!gap) {
                     sb_printf(sb, "\n");
                     gap = 1;
@@ -585,14 +600,143 @@ int plot_sweep_q(struct strbuf *sb, const struct plot_out *po, const struct plot
             }
             sb_printf(sb, "EOD\n");
         }
-    char xl[80];
-    snprintf(xl, sizeof xl, "%s%s%s%s", in->param, *in->unit ? " (" : "", in->unit,
+}
+
+/* Panel qi's place, its axes' labels, the key (on the first panel) and the dotted line of
+ * the parameter's value now. */
+static void sweepq_panel_axes(struct strbuf *sb, const struct plot_out *po,
+                              const struct plot_sweep_in *in, const struct sweepq_frame *f,
+                              int qi)
+{
+    char yl[80];
+    double H = f->H, ch = f->ch;
+    sb_printf(sb, "unset arrow\nunset label\n");
+    if (f->simple) {
+        sb_printf(sb, "set origin 0,%.5f\nset size 1,%.5f\n", 1 - (qi + 1.0) / in->nquant,
+                  1.0 / in->nquant);
+    } else {
+        double yb = f->bottom + (in->nquant - 1 - qi) * f->ph;
+        sb_printf(sb, "set lmargin at screen %.5f\nset rmargin at screen %.5f\n"
+                      "set bmargin at screen %.5f\nset tmargin at screen %.5f\n",
+                  80.0 / po->width, (po->width - f->keyw) / po->width, (yb + 0.6 * ch) / H,
+                  (yb + f->ph - 0.6 * ch) / H);
+    }
+    sb_printf(sb, "set ylabel ");
+    plot_quote(sb, q_label(in->quant[qi], f->tu, yl, sizeof yl));
+    sb_printf(sb, "\n");
+    if (qi == in->nquant - 1) {
+        sb_printf(sb, "set xlabel ");
+        plot_quote(sb, f->xl);
+        sb_printf(sb, "\nset format x '%%g'\n");
+    } else {
+        sb_printf(sb, "unset xlabel\nset format x '%s'\n", f->simple ? "%g" : "");
+    }
+    if (f->simple || qi > 0)
+        sb_printf(sb, "unset key\n");
+    else
+        sb_printf(sb, "set key at screen %.5f,%.5f left top Left reverse box opaque samplen "
+                      "2.5 spacing 1.15 font ',9'\n",
+                  (po->width - f->keyw + 12) / po->width, (H - f->top) / H);
+    if (in->has_cur && in->cur >= f->lo && in->cur <= f->hi)
+        sb_printf(sb, "set arrow from %.8g, graph 0 to %.8g, graph 1 nohead dt 3 lw 1.2 lc "
+                      "rgb '#404040'\n",
+                  in->cur, in->cur);
+}
+
+/* Panel qi's plot: its y scale (decades for times that grow without bound), the Level 1
+ * zeta lines on a zeta panel, a line per branch (a key entry each on the first panel), or
+ * an empty panel that says no mode has the quantity. */
+static void sweepq_panel_plot(struct strbuf *sb, const struct plot_sweep_in *in,
+                              const struct sweepq_frame *f, const struct sweepq_data *d, int qi)
+{
+    const struct sweep_result *r = in->r;
+    const char *q = in->quant[qi];
+    int simple = f->simple;
+    if (!d->have[qi]) {
+        /* nothing defined (the T2 of stable roots): an empty panel that says so */
+        sb_printf(sb, "set yrange [0:1]\nset label 'no mode has this quantity over the "
+                      "sweep' at graph 0.5,0.5 center\nplot -1 notitle\nset autoscale y\n");
+        return;
+    }
+    /* times near a root at the origin grow without bound: decades on a log scale */
+    int timeq = strcmp(q, "tau") == 0 || strcmp(q, "t_half") == 0 ||
+                strcmp(q, "t_double") == 0 || strcmp(q, "period") == 0;
+    if (timeq && d->qlo[qi] > 0 && d->qhi[qi] / d->qlo[qi] > 100)
+        sb_printf(sb, "set logscale y\nset format y '%%g'\n");
+    else
+        sb_printf(sb, "unset logscale y\n");
+    int zp = strcmp(q, "zeta") == 0 && in->nz > 0 && !simple;
+    for (int k = 0; zp && k < in->nz; k++) {
+        sb_printf(sb, "set label ");
+        plot_quote(sb, in->zlabel[k]);
+        sb_printf(sb, " at graph 0.99, first %.6g offset 0,0.6 right tc rgb '#a05000' font ',8' "
+                      "front\n",
+                  in->zlines[k]);
+    }
+    sb_printf(sb, "plot ");
+    int any = 0;
+    if (zp) {
+        for (int k = 0; k < in->nz; k++) {
+            sb_printf(sb, "%s%.6g w l dt 2 lw 1.5 lc rgb '#d08020' ", any ? ", " : "",
+                      in->zlines[k]);
+            if (k == 0) {
+                sb_printf(sb, "t ");
+                plot_quote(sb, "Level 1 ζ min");
+            } else {
+                sb_printf(sb, "notitle");
+            }
+            any = 1;
+        }
+    }
+    for (int b = 0; b < r->nbranch; b++) {
+        int full = in->full[r->branch[b].model];
+        char key[2 * MODEL_NAME_MAX + 3 * MODE_NAME_MAX + 32];
+        const char *k = qi == 0 ? branch_key(in, b, key, sizeof key) : NULL;
+        /* a branch without data here still gets its key entry (an empty line) */
+        char src[32];
+        if (d->bhave[qi][b])
+            snprintf(src, sizeof src, "$q%d_%d u 1:2", qi, b);
+        else if (k)
+            snprintf(src, sizeof src, "NaN");
+        else
+            continue;
+        if (simple)
+            sb_printf(sb, "%s%s w l lt %d ", any ? ", \\\n     " : "", src,
+                      branch_color(in, b) + 1);
+        else
+            sb_printf(sb, "%s%s w l lw %s dt %s lc rgb '%s' ", any ? ", \\\n     " : "", src,
+                      full ? "2.2" : "1.4", full ? "1" : "(8,4)", LCOL[branch_color(in, b)]);
+        any = 1;
+        if (k) {
+            sb_printf(sb, "t ");
+            plot_quote(sb, k);
+        } else {
+            sb_printf(sb, "notitle");
+        }
+    }
+    sb_printf(sb, "\n");
+}
+
+int plot_sweep_q(struct strbuf *sb, const struct plot_out *po, const struct plot_sweep_in *in,
+                 long *left_out, char **err)
+{
+    const struct sweep_result *r = in->r;
+    if (!r || in->nquant < 1 || in->nquant > 6)
+        return err_set(err, "plot sweep: 1 to 6 quantities");
+    int simple = po->type == PT_DUMB, n = r->n;
+    *left_out = 0;
+    plot_terminal(sb, po);
+    static struct sweepq_data d;
+    sweepq_blocks(sb, in, &d);
+    struct sweepq_frame f = {.simple = simple, .tu = in->prime ? "s'" : "s"};
+    snprintf(f.xl, sizeof f.xl, "%s%s%s%s", in->param, *in->unit ? " (" : "", in->unit,
              *in->unit ? ")" : "");
-    int H = po->height;
-    double ch = simple ? 1 : 14;
-    double top = simple ? 2 : 3 * ch, bottom = simple ? 3 : 2 * ch + (in->zcaption ? ch : 0);
-    double keyw = simple ? 0 : 230;
-    double ph = (H - top - bottom) / in->nquant;
+    f.H = po->height;
+    f.ch = simple ? 1 : 14;
+    f.top = simple ? 2 : 3 * f.ch;
+    f.bottom = simple ? 3 : 2 * f.ch + (in->zcaption ? f.ch : 0);
+    f.keyw = simple ? 0 : 230;
+    f.ph = (f.H - f.top - f.bottom) / in->nquant;
     sb_printf(sb, "set multiplot title ");
     plot_quote(sb, in->title);
     sb_printf(sb, "\n");
@@ -600,118 +744,23 @@ int plot_sweep_q(struct strbuf *sb, const struct plot_out *po, const struct plot
         sb_printf(sb, "set logscale x\n");
     if (!simple)
         sb_printf(sb, "set grid lc rgb '#e0e0e0' lt 1\n");
-    double lo = fmin(r->value[0], r->value[n - 1]), hi = fmax(r->value[0], r->value[n - 1]);
+    f.lo = fmin(r->value[0], r->value[n - 1]), f.hi = fmax(r->value[0], r->value[n - 1]);
     /* the sweep's direction left to right */
     sb_printf(sb, "set xrange [%.8g:%.8g]\n", r->value[0], r->value[n - 1]);
     for (int qi = 0; qi < in->nquant; qi++) {
-        const char *q = in->quant[qi];
-        char yl[80];
-        sb_printf(sb, "unset arrow\nunset label\n");
-        if (simple) {
-            sb_printf(sb, "set origin 0,%.5f\nset size 1,%.5f\n", 1 - (qi + 1.0) / in->nquant,
-                      1.0 / in->nquant);
-        } else {
-            double yb = bottom + (in->nquant - 1 - qi) * ph;
-            sb_printf(sb, "set lmargin at screen %.5f\nset rmargin at screen %.5f\n"
-                          "set bmargin at screen %.5f\nset tmargin at screen %.5f\n",
-                      80.0 / po->width, (po->width - keyw) / po->width, (yb + 0.6 * ch) / H,
-                      (yb + ph - 0.6 * ch) / H);
-        }
-        sb_printf(sb, "set ylabel ");
-        plot_quote(sb, q_label(q, tu, yl, sizeof yl));
-        sb_printf(sb, "\n");
-        if (qi == in->nquant - 1) {
-            sb_printf(sb, "set xlabel ");
-            plot_quote(sb, xl);
-            sb_printf(sb, "\nset format x '%%g'\n");
-        } else {
-            sb_printf(sb, "unset xlabel\nset format x '%s'\n", simple ? "%g" : "");
-        }
-        if (simple || qi > 0)
-            sb_printf(sb, "unset key\n");
-        else
-            sb_printf(sb, "set key at screen %.5f,%.5f left top Left reverse box opaque samplen "
-                          "2.5 spacing 1.15 font ',9'\n",
-                      (po->width - keyw + 12) / po->width, (H - top) / H);
-        if (in->has_cur && in->cur >= lo && in->cur <= hi)
-            sb_printf(sb, "set arrow from %.8g, graph 0 to %.8g, graph 1 nohead dt 3 lw 1.2 lc "
-                          "rgb '#404040'\n",
-                      in->cur, in->cur);
-        if (!have[qi]) {
-            /* nothing defined (the T2 of stable roots): an empty panel that says so */
-            sb_printf(sb, "set yrange [0:1]\nset label 'no mode has this quantity over the "
-                          "sweep' at graph 0.5,0.5 center\nplot -1 notitle\nset autoscale y\n");
-            continue;
-        }
-        /* times near a root at the origin grow without bound: decades on a log scale */
-        int timeq = strcmp(q, "tau") == 0 || strcmp(q, "t_half") == 0 ||
-                    strcmp(q, "t_double") == 0 || strcmp(q, "period") == 0;
-        if (timeq && qlo[qi] > 0 && qhi[qi] / qlo[qi] > 100)
-            sb_printf(sb, "set logscale y\nset format y '%%g'\n");
-        else
-            sb_printf(sb, "unset logscale y\n");
-        int zp = strcmp(q, "zeta") == 0 && in->nz > 0 && !simple;
-        for (int k = 0; zp && k < in->nz; k++) {
-            sb_printf(sb, "set label ");
-            plot_quote(sb, in->zlabel[k]);
-            sb_printf(sb, " at graph 0.99, first %.6g offset 0,0.6 right tc rgb '#a05000' font ',8' "
-                          "front\n",
-                      in->zlines[k]);
-        }
-        sb_printf(sb, "plot ");
-        int any = 0;
-        if (zp) {
-            for (int k = 0; k < in->nz; k++) {
-                sb_printf(sb, "%s%.6g w l dt 2 lw 1.5 lc rgb '#d08020' ", any ? ", " : "",
-                          in->zlines[k]);
-                if (k == 0) {
-                    sb_printf(sb, "t ");
-                    plot_quote(sb, "Level 1 ζ min");
-                } else {
-                    sb_printf(sb, "notitle");
-                }
-                any = 1;
-            }
-        }
-        for (int b = 0; b < r->nbranch; b++) {
-            int full = in->full[r->branch[b].model];
-            char key[2 * MODEL_NAME_MAX + 3 * MODE_NAME_MAX + 32];
-            const char *k = qi == 0 ? branch_key(in, b, key, sizeof key) : NULL;
-            /* a branch without data here still gets its key entry (an empty line) */
-            char src[32];
-            if (bhave[qi][b])
-                snprintf(src, sizeof src, "$q%d_%d u 1:2", qi, b);
-            else if (k)
-                snprintf(src, sizeof src, "NaN");
-            else
-                continue;
-            if (simple)
-                sb_printf(sb, "%s%s w l lt %d ", any ? ", \\\n     " : "", src,
-                          branch_color(in, b) + 1);
-            else
-                sb_printf(sb, "%s%s w l lw %s dt %s lc rgb '%s' ", any ? ", \\\n     " : "",
-                          src, full ? "2.2" : "1.4", full ? "1" : "(8,4)",
-                          LCOL[branch_color(in, b)]);
-            any = 1;
-            if (k) {
-                sb_printf(sb, "t ");
-                plot_quote(sb, k);
-            } else {
-                sb_printf(sb, "notitle");
-            }
-        }
-        sb_printf(sb, "\n");
+        sweepq_panel_axes(sb, po, in, &f, qi);
+        sweepq_panel_plot(sb, in, &f, &d, qi);
     }
     if (in->has_cur && !simple) {
         char t[80];
         /* the dotted line is drawn only where the value lies within the sweep */
-        if (in->cur >= lo && in->cur <= hi)
+        if (in->cur >= f.lo && in->cur <= f.hi)
             snprintf(t, sizeof t, "dotted: %s now (%.4g)", in->param, in->cur);
         else
             snprintf(t, sizeof t, "%s now (%.4g): outside the sweep", in->param, in->cur);
         sb_printf(sb, "set label ");
         plot_quote(sb, t);
-        sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", 0.7 * ch / H);
+        sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", 0.7 * f.ch / f.H);
     }
     sb_printf(sb, "unset multiplot\n");
     return 0;
