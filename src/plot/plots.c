@@ -746,29 +746,11 @@ static int ghost_block(struct strbuf *sb, int k, const struct plot_roots *roots,
     return cnt;
 }
 
-/* Panel p (its index n) into sb: ranges, margins, axes, grid, labels and the roots of its
- * row; key: the row's legend beside it at (kx, ky) (layout units), caption: the grid's
- * explanation below the figure. */
-static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct sp_panel *p,
-                         int n, const char *ptitle, int key, double kx, double ky, int caption,
-                         const struct strbuf *tkey)
+/* Panel p's margins (the page is the panel alone in a text plot), its ranges and, in a
+ * picture, x ticks as many as their labels fit. */
+static void panel_frame(struct strbuf *sb, const struct sp_fig *f, const struct sp_panel *p)
 {
     const struct metrics *mt = &f->mt;
-    int prime = 0;
-    for (int k = 0; k < f->nroots; k++)
-        if (f->roots[k].row == p->row) {
-            prime = f->roots[k].prime;
-            break;
-        }
-    const char *tu = prime ? "s'" : "s";
-    if (!f->simple)
-        panel_grid(sb, n, &p->v);
-    int hq = hq_panel(f, p);
-    sb_printf(sb, "set title ");
-    plot_quote(sb, ptitle);
-    sb_printf(sb, "\nunset object\nunset arrow\nunset label\n");
-    if (hq)
-        hq_regions(sb, f, p, n);
     if (f->simple) {
         /* margins in characters: the page is this panel alone */
         sb_printf(sb, "set lmargin %d\nset rmargin %d\nset tmargin %d\nset bmargin %d\n",
@@ -802,6 +784,13 @@ static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct
             }
         }
     }
+}
+
+/* Panel p's axis labels (time unit tu), and in a picture its key beside it at (kx, ky)
+ * (layout units) when key, the unstable half-plane, the zoom panel's outline and the axes. */
+static void panel_axes(struct strbuf *sb, const struct sp_fig *f, const struct sp_panel *p,
+                       const char *tu, int key, double kx, double ky)
+{
     char xl[64], yl[64];
     snprintf(xl, sizeof xl, "real part (1/%s)", tu);
     snprintf(yl, sizeof yl, "imaginary part (rad/%s)", tu);
@@ -834,9 +823,14 @@ static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct
         sb_printf(sb, "set yzeroaxis lt 1 lc rgb '#404040' lw 1.2\n"
                       "set xzeroaxis lt 1 lc rgb '#a0a0a0' lw 0.8\n");
     }
-    panel_labels(sb, f, p);
-    ghost_arrows(sb, f, p);
-    if (caption && f->ex && f->ex->hq.on) {
+}
+
+/* The captions below the figure: the regions or the rays, and the grid's arcs, the
+ * markers and the hollow markers (time unit tu). */
+static void panel_captions(struct strbuf *sb, const struct sp_fig *f, const char *tu)
+{
+    const struct metrics *mt = &f->mt;
+    if (f->ex && f->ex->hq.on) {
         char cap[300];
         snprintf(cap, sizeof cap, "Shaded: the MIL-F-8785C Dutch-roll Level 1, 2, 3 regions "
                  "(ζ, ζωn, ωn minimums of 3.3.1.1), %s; white: worse than Level 3.",
@@ -844,51 +838,59 @@ static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct
         sb_printf(sb, "set label ");
         plot_quote(sb, cap);
         sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", 1.7 * mt->ch / f->H);
-    } else if (caption) {
+    } else {
         sb_printf(sb, "set label 'Dashed rays: ζ = 0.02, 0.08, 0.19, the MIL-F-8785C Dutch-roll "
                       "minimum damping of Level 2, Level 1 Cat B and C, Level 1 Cat A. Dotted: "
                       "ζ = 0.35, 0.5, 0.7' at screen 0.01,%.5f left font ',9'\n",
                   1.7 * mt->ch / f->H);
     }
-    if (caption) {
-        char cap[300];
-        int ghosts = 0;
-        for (int k = 0; f->ex && k < f->nroots; k++)
-            ghosts |= f->ex->before[k].modes != NULL;
-        /* with regions, a row without a Dutch roll still has the dashed rays */
-        int rays = 0;
-        for (int k = 0; f->ex && f->ex->hq.on && k < f->nroots; k++)
-            rays |= row_style(f->roots, k) == 0 && !modes_find(f->roots[k].modes, "dutch_roll");
-        const char *approx = row_style(f->roots, f->nroots - 1) > 0 ? " Other markers: "
-                                                                      "approximations." : "";
-        if (f->ex && f->ex->hq.on)
-            snprintf(cap, sizeof cap, "%sDotted: ζ = 0.35, 0.5, 0.7, arcs of constant ωn "
-                     "(rad/%s). Pink: unstable.%s%s",
-                     rays ? "Dashed: ζ = 0.02, 0.08, 0.19 (rows without regions). " : "", tu,
-                     approx, ghosts ? " Hollow: before the last edit." : "");
-        else
-            snprintf(cap, sizeof cap, "and arcs of constant ωn (rad/%s). Shaded: the unstable "
-                     "right half-plane.%s%s", tu, approx,
-                     ghosts ? " Hollow: the roots before the last edit." : "");
+    char cap[300];
+    int ghosts = 0;
+    for (int k = 0; f->ex && k < f->nroots; k++)
+        ghosts |= f->ex->before[k].modes != NULL;
+    /* with regions, a row without a Dutch roll still has the dashed rays */
+    int rays = 0;
+    for (int k = 0; f->ex && f->ex->hq.on && k < f->nroots; k++)
+        rays |= row_style(f->roots, k) == 0 && !modes_find(f->roots[k].modes, "dutch_roll");
+    const char *approx = row_style(f->roots, f->nroots - 1) > 0 ? " Other markers: "
+                                                                  "approximations." : "";
+    if (f->ex && f->ex->hq.on)
+        snprintf(cap, sizeof cap, "%sDotted: ζ = 0.35, 0.5, 0.7, arcs of constant ωn "
+                 "(rad/%s). Pink: unstable.%s%s",
+                 rays ? "Dashed: ζ = 0.02, 0.08, 0.19 (rows without regions). " : "", tu,
+                 approx, ghosts ? " Hollow: before the last edit." : "");
+    else
+        snprintf(cap, sizeof cap, "and arcs of constant ωn (rad/%s). Shaded: the unstable "
+                 "right half-plane.%s%s", tu, approx,
+                 ghosts ? " Hollow: the roots before the last edit." : "");
+    sb_printf(sb, "set label ");
+    plot_quote(sb, cap);
+    sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", 0.6 * mt->ch / f->H);
+}
+
+/* A text plot's legend (tkey, one label per line) from the bottom left corner up. */
+static void panel_text_key(struct strbuf *sb, const struct strbuf *tkey)
+{
+    const char *t = sb_str(tkey);
+    int nlines = 1;
+    for (const char *q = t; *q; q++)
+        nlines += *q == '\n';
+    for (int line = 0; *t; line++) {
+        size_t len = strcspn(t, "\n");
+        char buf[1024];
+        snprintf(buf, sizeof buf, "%.*s", (int)(len < sizeof buf ? len : sizeof buf - 1), t);
         sb_printf(sb, "set label ");
-        plot_quote(sb, cap);
-        sb_printf(sb, " at screen 0.01,%.5f left font ',9'\n", 0.6 * mt->ch / f->H);
+        plot_quote(sb, buf);
+        sb_printf(sb, " at character 1,%d left\n", nlines - line);
+        t += len + (t[len] == '\n');
     }
-    if (f->simple) {
-        const char *t = sb_str(tkey);
-        int nlines = 1;
-        for (const char *q = t; *q; q++)
-            nlines += *q == '\n';
-        for (int line = 0; *t; line++) {
-            size_t len = strcspn(t, "\n");
-            char buf[1024];
-            snprintf(buf, sizeof buf, "%.*s", (int)(len < sizeof buf ? len : sizeof buf - 1), t);
-            sb_printf(sb, "set label ");
-            plot_quote(sb, buf);
-            sb_printf(sb, " at character 1,%d left\n", nlines - line);
-            t += len + (t[len] == '\n');
-        }
-    }
+}
+
+/* Panel p's plot command (its index n): the regions (hq) or the rays and arcs, then the
+ * roots of its row, with the roots before the last edit. */
+static void panel_plot(struct strbuf *sb, const struct sp_fig *f, const struct sp_panel *p,
+                       int n, int hq)
+{
     sb_printf(sb, "plot ");
     if (hq) {
         for (int L = 2; L >= 0; L--)
@@ -931,6 +933,39 @@ static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct
         }
     }
     sb_printf(sb, "\n");
+}
+
+/* Panel p (its index n) into sb: ranges, margins, axes, grid, labels and the roots of its
+ * row; key: the row's legend beside it at (kx, ky) (layout units), caption: the grid's
+ * explanation below the figure. */
+static void splane_panel(struct strbuf *sb, const struct sp_fig *f, const struct sp_panel *p,
+                         int n, const char *ptitle, int key, double kx, double ky, int caption,
+                         const struct strbuf *tkey)
+{
+    int prime = 0;
+    for (int k = 0; k < f->nroots; k++)
+        if (f->roots[k].row == p->row) {
+            prime = f->roots[k].prime;
+            break;
+        }
+    const char *tu = prime ? "s'" : "s";
+    if (!f->simple)
+        panel_grid(sb, n, &p->v);
+    int hq = hq_panel(f, p);
+    sb_printf(sb, "set title ");
+    plot_quote(sb, ptitle);
+    sb_printf(sb, "\nunset object\nunset arrow\nunset label\n");
+    if (hq)
+        hq_regions(sb, f, p, n);
+    panel_frame(sb, f, p);
+    panel_axes(sb, f, p, tu, key, kx, ky);
+    panel_labels(sb, f, p);
+    ghost_arrows(sb, f, p);
+    if (caption)
+        panel_captions(sb, f, tu);
+    if (f->simple)
+        panel_text_key(sb, tkey);
+    panel_plot(sb, f, p, n, hq);
 }
 
 /* The roots (re, im of the upper members) of row in panel p's scale into re, im; count. */
