@@ -1218,31 +1218,14 @@ static void series_title(struct strbuf *sb, const struct plot_series *series, in
     plot_quote(sb, t);
 }
 
-int plot_time_in(struct strbuf *sb, const struct plot_out *po, const char *title,
-                 const struct plot_series *series, int nseries, const char *const *states,
-                 int nstates, int units_us, const struct plot_input *in, long *left_out,
-                 char **err)
+/* One block per series ($sK): t, then every requested state it has (in display units: scale
+ * of time_unit_label), a missing or unplottable value NaN (counted in *left_out where the
+ * model has the state); the range of each state over all series into lo, hi. 0, or -1 with
+ * *err when interrupted. */
+static int time_blocks(struct strbuf *sb, const struct plot_series *series, int nseries,
+                       const char *const *states, int nstates, int units_us, int prime,
+                       double *lo, double *hi, long *left_out, char **err)
 {
-    *left_out = 0;
-    if (nseries < 1 || nseries > PLOT_MAX_SERIES)
-        return err_set(err, "a time plot takes 1 to %d models, not %d", PLOT_MAX_SERIES,
-                       nseries);
-    if (nstates < 1 || nstates > MODEL_MAX_N)
-        return err_set(err, "a time plot takes 1 to %d states, not %d", MODEL_MAX_N, nstates);
-    double pts = 0;
-    for (int k = 0; k < nseries; k++) {
-        if (series[k].res->npts < 1)
-            return err_set(err, "model '%s' has no time points", series[k].model);
-        pts += plot_time_points(1, series[k].res->npts, nstates);
-    }
-    if (pts > PLOT_MAX_POINTS)
-        return err_set(err, "plot too large: %.0f points (at most %d points per plot)", pts,
-                       PLOT_MAX_POINTS);
-    terminal(sb, po);
-    int prime = series[0].mo->time_unit_s > 0;
-    /* one block per series: t, then every requested state it has (in display units); the
-     * range of each state over all series */
-    double lo[MODEL_MAX_N], hi[MODEL_MAX_N];
     for (int j = 0; j < nstates; j++) {
         lo[j] = INFINITY;
         hi[j] = -INFINITY;
@@ -1277,152 +1260,247 @@ int plot_time_in(struct strbuf *sb, const struct plot_out *po, const char *title
         }
         sb_printf(sb, "EOD\n");
     }
-    double tmax = series[0].res->t[series[0].res->npts - 1];
-    int input = in && (in->kind == SIM_STEP || in->kind == SIM_DOUBLET);
-    if (input) {
-        /* the input's exact shape (sim.c input_at: a doublet is +amp on [0, w), -amp on
-         * [w, 2w), then 0) */
-        sb_printf(sb, "$in << EOD\n");
-        if (in->kind == SIM_STEP) {
-            sb_printf(sb, "0 %.7g\n%.6g %.7g\n", in->amp, tmax, in->amp);
-        } else {
-            double w = in->width;
-            sb_printf(sb, "0 %.7g\n%.6g %.7g\n%.6g %.7g\n%.6g %.7g\n%.6g 0\n%.6g 0\n", in->amp,
-                      w, in->amp, w, -in->amp, 2 * w, -in->amp, 2 * w, fmax(tmax, 2 * w));
-        }
-        sb_printf(sb, "EOD\n");
+    return 0;
+}
+
+/* The block of the input's exact shape ($in) to time tmax (sim.c input_at: a step from 0,
+ * a doublet +amp on [0, w), -amp on [w, 2w), then 0). */
+static void time_input_block(struct strbuf *sb, const struct plot_input *in, double tmax)
+{
+    sb_printf(sb, "$in << EOD\n");
+    if (in->kind == SIM_STEP) {
+        sb_printf(sb, "0 %.7g\n%.6g %.7g\n", in->amp, tmax, in->amp);
+    } else {
+        double w = in->width;
+        sb_printf(sb, "0 %.7g\n%.6g %.7g\n%.6g %.7g\n%.6g %.7g\n%.6g 0\n%.6g 0\n", in->amp, w,
+                  in->amp, w, -in->amp, 2 * w, -in->amp, 2 * w, fmax(tmax, 2 * w));
     }
-    const char *tlabel = prime ? "time s' = t U0/l" : "time (s)";
+    sb_printf(sb, "EOD\n");
+}
+
+/* The layout of a time plot: graphics the title, a legend line below it, the panels with
+ * gaps that keep their tick labels apart, the time axis at the bottom; text a page per
+ * panel (layout units: pixels, or characters for a text plot). */
+struct time_frame {
+    int simple;         /* a text plot (gnuplot's dumb terminal) */
+    struct metrics mt;  /* the terminal's character and marker sizes */
+    double W, H;        /* the canvas */
+    int input;          /* an input panel above the states' */
+    int npanel;         /* the panels, the input's included */
+    int cap;            /* a caption line under the title */
+    double top, bottom; /* the room above and below the panels */
+    double gap;         /* between two panels */
+    double lm, rm;      /* the left and right margins */
+    double ph;          /* a panel's height */
+    const char *tlabel; /* the time axis's label */
+};
+
+/* The layout of the time plot of nseries series and nstates states on po (input: an input
+ * panel; in: its caption, when not NULL; prime: times in s'). */
+static void time_frame(const struct plot_out *po, const struct plot_series *series,
+                       int nseries, int nstates, int input, const struct plot_input *in,
+                       int prime, struct time_frame *f)
+{
     int simple = po->type == PT_DUMB;
-    struct metrics mt = metrics_for(po);
-    double W = po->width, H = simple ? 2.0 * po->height : po->height;
-    int npanel = nstates + input;
-    /* graphics: the title, a legend line below it, the panels with gaps that keep their tick
-     * labels apart, the time axis at the bottom; text: a page per panel */
+    f->simple = simple;
+    f->tlabel = prime ? "time s' = t U0/l" : "time (s)";
+    f->mt = metrics_for(po);
+    const struct metrics *mt = &f->mt;
+    f->W = po->width, f->H = simple ? 2.0 * po->height : po->height;
+    f->input = input;
+    f->npanel = nstates + input;
     double keyw = 0;
     for (int k = 0; k < nseries; k++)
-        keyw += (text_len(series[k].model) + (k ? 10 : 0) + 9) * mt.cw;
-    int keyrows = simple ? 1 : (int)ceil(keyw / (0.9 * W));
+        keyw += (text_len(series[k].model) + (k ? 10 : 0) + 9) * mt->cw;
+    int keyrows = simple ? 1 : (int)ceil(keyw / (0.9 * f->W));
     /* a caption line under the title (graphics: a text plot's caller prints it after) */
-    int cap = !simple && in && in->caption;
-    double top = simple ? 2 * mt.ch : (2.4 + 1.4 * keyrows + 1.3 * cap) * mt.ch;
-    double bottom = simple ? (2 + 1.2 * keyrows) * mt.ch : 3.6 * mt.ch;
-    double gap = simple ? 0 : 1.3 * mt.ch;
-    double lm = simple ? 10 : 10 * mt.cw + 2.2 * mt.ch, rm = simple ? 2 : 3 * mt.cw;
-    double ph = simple ? floor((H - top - bottom) / mt.ch) * mt.ch
-                       : (H - top - bottom - (npanel - 1) * gap) / npanel;
+    f->cap = !simple && in && in->caption;
+    f->top = simple ? 2 * mt->ch : (2.4 + 1.4 * keyrows + 1.3 * f->cap) * mt->ch;
+    f->bottom = simple ? (2 + 1.2 * keyrows) * mt->ch : 3.6 * mt->ch;
+    f->gap = simple ? 0 : 1.3 * mt->ch;
+    f->lm = simple ? 10 : 10 * mt->cw + 2.2 * mt->ch, f->rm = simple ? 2 : 3 * mt->cw;
+    f->ph = simple ? floor((f->H - f->top - f->bottom) / mt->ch) * mt->ch
+                   : (f->H - f->top - f->bottom - (f->npanel - 1) * f->gap) / f->npanel;
+}
+
+/* Panel j's label (j < 0: the input's) into lab and its y range [*a, *b] with tick step
+ * *step: tick labels 1.6 lines apart at least, the input's flat top off the frame. */
+static void time_panel_range(const struct time_frame *f, const struct plot_input *in,
+                             const char *const *states, int units_us, int prime,
+                             const double *lo, const double *hi, int j, char *lab, size_t len,
+                             double *a, double *b, double *step)
+{
+    double lo_j, hi_j;
+    if (j < 0) {
+        snprintf(lab, len, "%s (%s)", in->name, in->unit ? in->unit : "deg");
+        lo_j = fmin(0, fmin(in->amp, in->kind == SIM_DOUBLET ? -in->amp : 0));
+        hi_j = fmax(0, fmax(in->amp, in->kind == SIM_DOUBLET ? -in->amp : 0));
+    } else {
+        double sc;
+        const char *u = time_unit_label(states[j], units_us, prime, &sc);
+        snprintf(lab, len, "%s (%s)", plot_state_symbol(states[j]), u);
+        lo_j = lo[j];
+        hi_j = hi[j];
+    }
+    /* tick labels 1.6 lines apart at least: a clear gap between two of them */
+    int maxt = (int)floor(f->ph / (1.6 * f->mt.ch)) + 1;
+    *step = plot_ticks(lo_j, hi_j, maxt, a, b);
+    if (j < 0) {
+        /* headroom beyond the ticks: the input's flat top never lies on the frame */
+        double pad = 0.08 * (*b - *a);
+        if (*b <= hi_j + 1e-12 * fabs(hi_j) && hi_j > 0)
+            *b += pad;
+        if (*a >= lo_j - 1e-12 * fabs(lo_j) && lo_j < 0)
+            *a -= pad;
+    }
+}
+
+/* Panel pi's frame (pi 0 at the top; j < 0 the input's): a text plot's page title and key
+ * below, or a picture's margins, axis labels (the time axis on the last panel) and the
+ * legend above the first. */
+static void time_panel_frame(struct strbuf *sb, const struct plot_out *po,
+                             const struct time_frame *f, const char *title, const char *lab,
+                             int j, int pi)
+{
+    double W = f->W, H = f->H;
+    if (f->simple) {
+        char t[800];
+        char ft[800];
+        snprintf(t, sizeof t, "%s%s: %s", j < 0 ? "input " : "", lab, title);
+        fit_text(ft, sizeof ft, t, po->width - 2);
+        sb_printf(sb, "set title ");
+        plot_quote(sb, ft);
+        sb_printf(sb, "\nunset ylabel\nset xlabel ");
+        plot_quote(sb, f->tlabel);
+        sb_printf(sb, "\n");
+        /* gnuplot's own margins leave the legend below room of its own */
+        sb_printf(sb, "set key below\n");
+        return;
+    }
+    double y1 = H - f->top - pi * (f->ph + f->gap), y0 = y1 - f->ph;
+    sb_printf(sb, "set lmargin at screen %.5f\nset rmargin at screen %.5f\n"
+                  "set bmargin at screen %.5f\nset tmargin at screen %.5f\n",
+              f->lm / W, 1 - f->rm / W, y0 / H, y1 / H);
+    sb_printf(sb, "set ylabel ");
+    plot_quote(sb, lab);
+    sb_printf(sb, "\n");
+    if (pi == f->npanel - 1) {
+        sb_printf(sb, "set format x '%%g'\nset xlabel ");
+        plot_quote(sb, f->tlabel);
+        sb_printf(sb, "\n");
+    } else {
+        sb_printf(sb, "set format x ''\nunset xlabel\n");
+    }
+    if (pi == 0)
+        sb_printf(sb, "set key at screen 0.5,%.5f center top horizontal samplen 3 "
+                      "width 1\n",
+                  (H - (2.0 + 1.3 * f->cap) * f->mt.ch) / H);
+    else
+        sb_printf(sb, "unset key\n");
+}
+
+/* Panel pi's plot command (j < 0: the input's line): each series's line of state j (one
+ * dashed after the first), in the legend on the first panel (every page of a text plot),
+ * a series without the state only for its legend entry. */
+static void time_panel_plot(struct strbuf *sb, const struct time_frame *f,
+                            const struct plot_series *series, int nseries,
+                            const char *const *states, const struct plot_input *in, int j,
+                            int pi)
+{
+    int simple = f->simple;
+    sb_printf(sb, "plot ");
+    int first = 1, keyed = simple || pi == 0;
+    if (j < 0) {
+        sb_printf(sb, "$in u 1:2 w l lw 1.5 lc rgb '#303030' %s", simple ? "t " : "notitle");
+        if (simple) {
+            char t[96];
+            snprintf(t, sizeof t, "%s input", in->name);
+            plot_quote(sb, t);
+        }
+        first = 0;
+    }
+    for (int k = 0; k < nseries; k++) {
+        int has = j >= 0 && model_state(series[k].mo, states[j]) >= 0;
+        if (!has && !(keyed && !simple))
+            continue;
+        sb_printf(sb, "%s", first ? "" : ", \\\n     ");
+        if (has)
+            sb_printf(sb, "$s%d u 1:%d", k, j + 2);
+        else
+            sb_printf(sb, "NaN"); /* only for its entry in the legend */
+        if (simple)
+            sb_printf(sb, " w l lt %d t ", k + 1);
+        else
+            sb_printf(sb, " w l lw 2 dt %d lc rgb '%s' %s", k == 0 ? 1 : 2, COLORS[k % NSTYLE],
+                      keyed ? "t " : "notitle");
+        if (keyed)
+            series_title(sb, series, k);
+        first = 0;
+    }
+    if (first)
+        sb_printf(sb, "NaN notitle");
+    sb_printf(sb, "\n");
+}
+
+int plot_time_in(struct strbuf *sb, const struct plot_out *po, const char *title,
+                 const struct plot_series *series, int nseries, const char *const *states,
+                 int nstates, int units_us, const struct plot_input *in, long *left_out,
+                 char **err)
+{
+    *left_out = 0;
+    if (nseries < 1 || nseries > PLOT_MAX_SERIES)
+        return err_set(err, "a time plot takes 1 to %d models, not %d", PLOT_MAX_SERIES,
+                       nseries);
+    if (nstates < 1 || nstates > MODEL_MAX_N)
+        return err_set(err, "a time plot takes 1 to %d states, not %d", MODEL_MAX_N, nstates);
+    double pts = 0;
+    for (int k = 0; k < nseries; k++) {
+        if (series[k].res->npts < 1)
+            return err_set(err, "model '%s' has no time points", series[k].model);
+        pts += plot_time_points(1, series[k].res->npts, nstates);
+    }
+    if (pts > PLOT_MAX_POINTS)
+        return err_set(err, "plot too large: %.0f points (at most %d points per plot)", pts,
+                       PLOT_MAX_POINTS);
+    terminal(sb, po);
+    int prime = series[0].mo->time_unit_s > 0;
+    double lo[MODEL_MAX_N], hi[MODEL_MAX_N];
+    if (time_blocks(sb, series, nseries, states, nstates, units_us, prime, lo, hi, left_out,
+                    err))
+        return -1;
+    double tmax = series[0].res->t[series[0].res->npts - 1];
+    int input = in && (in->kind == SIM_STEP || in->kind == SIM_DOUBLET);
+    if (input)
+        time_input_block(sb, in, tmax);
+    struct time_frame f;
+    time_frame(po, series, nseries, nstates, input, in, prime, &f);
     sb_printf(sb, "set datafile missing 'NaN'\nset xrange [0:%.6g]\n%s\n", tmax,
-              simple ? "unset grid" : "set grid");
-    if (!simple) {
+              f.simple ? "unset grid" : "set grid");
+    if (!f.simple) {
         sb_printf(sb, "set multiplot title ");
         plot_quote(sb, title);
         sb_printf(sb, "\n");
     }
-    if (cap) { /* under the title, above the legend */
+    if (f.cap) { /* under the title, above the legend */
         char ft[800];
-        fit_text(ft, sizeof ft, in->caption, (int)(0.95 * W / mt.cw));
+        fit_text(ft, sizeof ft, in->caption, (int)(0.95 * f.W / f.mt.cw));
         sb_printf(sb, "set label 99 ");
         plot_quote(sb, ft);
-        sb_printf(sb, " at screen 0.5,%.5f center front\n", (H - 2.1 * mt.ch) / H);
+        sb_printf(sb, " at screen 0.5,%.5f center front\n", (f.H - 2.1 * f.mt.ch) / f.H);
     }
     for (int j = -input; j < nstates; j++) {
         int pi = j + input; /* panel index, 0 at the top */
         char lab[96];
-        double a, b, step, lo_j, hi_j;
-        if (j < 0) {
-            snprintf(lab, sizeof lab, "%s (%s)", in->name, in->unit ? in->unit : "deg");
-            lo_j = fmin(0, fmin(in->amp, in->kind == SIM_DOUBLET ? -in->amp : 0));
-            hi_j = fmax(0, fmax(in->amp, in->kind == SIM_DOUBLET ? -in->amp : 0));
-        } else {
-            double sc;
-            const char *u = time_unit_label(states[j], units_us, prime, &sc);
-            snprintf(lab, sizeof lab, "%s (%s)", plot_state_symbol(states[j]), u);
-            lo_j = lo[j];
-            hi_j = hi[j];
-        }
-        /* tick labels 1.6 lines apart at least: a clear gap between two of them */
-        int maxt = (int)floor(ph / (1.6 * mt.ch)) + 1;
-        step = plot_ticks(lo_j, hi_j, maxt, &a, &b);
-        if (j < 0) {
-            /* headroom beyond the ticks: the input's flat top never lies on the frame */
-            double pad = 0.08 * (b - a);
-            if (b <= hi_j + 1e-12 * fabs(hi_j) && hi_j > 0)
-                b += pad;
-            if (a >= lo_j - 1e-12 * fabs(lo_j) && lo_j < 0)
-                a -= pad;
-        }
-        if (simple) {
-            char t[800];
-            char ft[800];
-            snprintf(t, sizeof t, "%s%s: %s", j < 0 ? "input " : "", lab, title);
-            fit_text(ft, sizeof ft, t, po->width - 2);
-            sb_printf(sb, "set title ");
-            plot_quote(sb, ft);
-            sb_printf(sb, "\nunset ylabel\nset xlabel ");
-            plot_quote(sb, tlabel);
-            sb_printf(sb, "\n");
-            /* gnuplot's own margins leave the legend below room of its own */
-            sb_printf(sb, "set key below\n");
-        } else {
-            double y1 = H - top - pi * (ph + gap), y0 = y1 - ph;
-            sb_printf(sb, "set lmargin at screen %.5f\nset rmargin at screen %.5f\n"
-                          "set bmargin at screen %.5f\nset tmargin at screen %.5f\n",
-                      lm / W, 1 - rm / W, y0 / H, y1 / H);
-            sb_printf(sb, "set ylabel ");
-            plot_quote(sb, lab);
-            sb_printf(sb, "\n");
-            if (pi == npanel - 1)
-            {
-                sb_printf(sb, "set format x '%%g'\nset xlabel ");
-                plot_quote(sb, tlabel);
-                sb_printf(sb, "\n");
-            }
-            else
-                sb_printf(sb, "set format x ''\nunset xlabel\n");
-            if (pi == 0)
-                sb_printf(sb, "set key at screen 0.5,%.5f center top horizontal samplen 3 "
-                              "width 1\n",
-                          (H - (2.0 + 1.3 * cap) * mt.ch) / H);
-            else
-                sb_printf(sb, "unset key\n");
-        }
+        double a, b, step;
+        time_panel_range(&f, in, states, units_us, prime, lo, hi, j, lab, sizeof lab, &a, &b,
+                         &step);
+        time_panel_frame(sb, po, &f, title, lab, j, pi);
         sb_printf(sb, "set yrange [%.6g:%.6g]\nset ytics %.6g\n", a, b, step);
-        sb_printf(sb, "plot ");
-        int first = 1, keyed = simple || pi == 0;
-        if (j < 0) {
-            sb_printf(sb, "$in u 1:2 w l lw 1.5 lc rgb '#303030' %s", simple ? "t " : "notitle");
-            if (simple) {
-                char t[96];
-                snprintf(t, sizeof t, "%s input", in->name);
-                plot_quote(sb, t);
-            }
-            first = 0;
-        }
-        for (int k = 0; k < nseries; k++) {
-            int has = j >= 0 && model_state(series[k].mo, states[j]) >= 0;
-            if (!has && !(keyed && !simple))
-                continue;
-            sb_printf(sb, "%s", first ? "" : ", \\\n     ");
-            if (has)
-                sb_printf(sb, "$s%d u 1:%d", k, j + 2);
-            else
-                sb_printf(sb, "NaN"); /* only for its entry in the legend */
-            if (simple)
-                sb_printf(sb, " w l lt %d t ", k + 1);
-            else
-                sb_printf(sb, " w l lw 2 dt %d lc rgb '%s' %s", k == 0 ? 1 : 2,
-                          COLORS[k % NSTYLE], keyed ? "t " : "notitle");
-            if (keyed)
-                series_title(sb, series, k);
-            first = 0;
-        }
-        if (first)
-            sb_printf(sb, "NaN notitle");
-        sb_printf(sb, "\n");
-        if (cap && pi == 0)
+        time_panel_plot(sb, &f, series, nseries, states, in, j, pi);
+        if (f.cap && pi == 0)
             sb_printf(sb, "unset label 99\n"); /* drawn once, with the first panel */
     }
-    if (!simple)
+    if (!f.simple)
         sb_printf(sb, "unset multiplot\n");
     sb_printf(sb, "unset output\n");
     return 0;
