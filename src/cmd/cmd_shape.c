@@ -154,6 +154,166 @@ static int find_state(struct cmd_ctx *c, const struct model *mo, const char *nam
     return cmd_fail(c, "model '%s' has no state '%s' (its states: %s)", mo->name, name, st);
 }
 
+/* The shapes of the modes of model k (the one named want, or all) normalized to state ref
+ * (-1: each mode's largest) into sv, their mode indices into idx; a mode in which ref does
+ * not move falls back to its own largest state (fallback[q] = 1) unless it was asked for.
+ * Returns how many, or -1 with c->err. */
+static int shape_views(struct cmd_ctx *c, int k, const char *want, int ref,
+                       struct shape_view *sv, int *fallback, int *idx)
+{
+    const struct modes *ms = &c->s->an->modes[k];
+    int nv = 0;
+    for (int i = 0; i < ms->n; i++) {
+        const struct mode *md = &ms->mode[i];
+        if (want && strcmp(md->name, want))
+            continue;
+        char *err = NULL;
+        int st = shape_view(c->s, k, md, ref, &sv[nv], &err);
+        if (st) {
+            /* the chosen state does not move in this mode: an error for the mode asked
+             * for, else this mode falls back to its own largest state (and says so); any
+             * other failure (out of memory) fails the command */
+            if (st != SHAPE_NOT_MOVING || ref < 0 || want) {
+                cmd_fail(c, "%s", err ? err : "out of memory");
+                free(err);
+                return -1;
+            }
+            free(err);
+            err = NULL;
+            if (shape_view(c->s, k, md, -1, &sv[nv], &err)) { /* its own: out of memory */
+                cmd_fail(c, "%s", err ? err : "out of memory");
+                free(err);
+                return -1;
+            }
+            fallback[nv] = 1;
+        }
+        free(err);
+        idx[nv++] = i;
+    }
+    return nv;
+}
+
+/* The text of mode md's shape w (of model mo) pushed on the list tl: a title, the table of
+ * magnitudes, units, phases and participations, a note when it fell back from the state
+ * norm, a note per ratio. 0, or -1 when out of memory. */
+static int shape_text(struct res *tl, const struct model *mo, const struct mode *md,
+                      const struct shape_view *w, const char *norm, int fallback)
+{
+    const struct mode_shape *h = &w->sh;
+    const char *rname = mo->state[h->ref];
+    struct res *mt = res_push(tl, res_rec());
+    if (!mt)
+        return -1;
+    char lam[96];
+    root_text(lam, sizeof lam, md->lambda, md->oscillatory);
+    res_title(mt, "%s (%s): normalized to %s%s", h->mode, lam, rname,
+              norm ? "" : " (largest participation)");
+    if (fallback)
+        res_note(mt, "%s does not move in %s: normalized to %s instead", norm, h->mode, rname);
+    struct res *tt = res_add(mt, "shape", NULL, 0, res_table());
+    if (tt) {
+        char mh[2 * MODEL_LABEL_MAX + 8];
+        snprintf(mh, sizeof mh, "|x/%s|", rname);
+        int cs = res_col(tt, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
+        int cm = res_col(tt, "mag", NULL, mh, NULL, RES_C_NUM, 4, 0, 0);
+        int cu = res_col(tt, "unit", NULL, "unit", NULL, RES_C_STR, 0, 2, 0);
+        int cp = res_col(tt, "phase_deg", NULL, "phase", "deg", RES_C_NUM, 4, 0, 0);
+        int cq = res_col(tt, "participation", NULL, "participation", NULL, RES_C_NUM, 3, 1, 0);
+        res_col_right(tt, cm);
+        res_col_right(tt, cp);
+        res_col_right(tt, cq);
+        for (int j = 0; j < h->n; j++) {
+            res_row(tt);
+            res_set_str(tt, cs, mo->state[j]);
+            res_set_num(tt, cm, w->mag[j]);
+            res_set_str(tt, cu, w->unit[j]);
+            res_set_num(tt, cp, nz(h->phase[j] * 180 / M_PI));
+            res_set_num(tt, cq, h->part[j]);
+        }
+    }
+    for (int i = 0; i < h->nratio; i++) {
+        const struct shape_ratio *ra = &h->ratio[i];
+        char a[40], ph[160];
+        phase_words(ph, sizeof ph, mo->state[ra->num], mo->state[ra->den],
+                    ra->phase * 180 / M_PI);
+        res_note(mt, "|%s| = %s%s%s; %s", ra->name, out_num(a, sizeof a, w->ratio_mag[i], 4),
+                 *w->ratio_unit[i] ? " " : "", w->ratio_unit[i], ph);
+    }
+    tl->failed |= mt->failed;
+    return 0;
+}
+
+/* The JSON record of mode md's shape w (of model mo) pushed on the list ml: the root, the
+ * reference state and the ratios. */
+static void shape_json(struct res *ml, const struct model *mo, const struct mode *md,
+                       const struct shape_view *w)
+{
+    const struct mode_shape *h = &w->sh;
+    struct res *mj = res_push(ml, res_rec());
+    res_add(mj, "mode", NULL, 0, res_str(h->mode));
+    res_add(mj, "re", NULL, 0, res_num(creal(md->lambda), 6));
+    res_add(mj, "im", NULL, 0, res_num(nz(cimag(md->lambda)), 6));
+    res_add(mj, "ref", NULL, 0, res_str(mo->state[h->ref]));
+    struct res *rl = res_add(mj, "ratios", NULL, 0, res_list());
+    for (int i = 0; i < h->nratio; i++) {
+        const struct shape_ratio *ra = &h->ratio[i];
+        struct res *o = res_push(rl, res_rec());
+        res_add(o, "name", NULL, 0, res_str(ra->name));
+        res_add(o, "num", NULL, 0, res_str(mo->state[ra->num]));
+        res_add(o, "den", NULL, 0, res_str(mo->state[ra->den]));
+        res_add(o, "mag", NULL, 0, res_num(w->ratio_mag[i], 6));
+        res_add(o, "unit", NULL, 0, res_str(w->ratio_unit[i]));
+        res_add(o, "phase_deg", NULL, 0, res_num(ra->phase * 180 / M_PI, 6));
+        if (rl && o)
+            rl->failed |= o->failed;
+    }
+    if (mj && rl)
+        mj->failed |= rl->failed;
+    if (ml && mj)
+        ml->failed |= mj->failed;
+}
+
+/* The columns of the "rows" table (JSON and export): one row per mode and state. */
+struct shape_cols {
+    int jm, js, jr, jre, jim, jmag, ju, jph, jpa;
+};
+
+/* The "rows" table's columns on t. */
+static void shape_rows_cols(struct res *t, struct shape_cols *k)
+{
+    k->jm = res_col(t, "mode", NULL, "mode", NULL, RES_C_STR, 0, 0, 0);
+    k->js = res_col(t, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
+    k->jr = res_col(t, "ref", NULL, "ref", NULL, RES_C_STR, 0, 0, 0);
+    k->jre = res_col(t, "re", NULL, "re", NULL, RES_C_NUM, 6, 0, 0);
+    k->jim = res_col(t, "im", NULL, "im", NULL, RES_C_NUM, 6, 0, 0);
+    k->jmag = res_col(t, "mag", NULL, "mag", NULL, RES_C_NUM, 6, 0, 0);
+    k->ju = res_col(t, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
+    k->jph = res_col(t, "phase_deg", NULL, "phase_deg", "deg", RES_C_NUM, 6, 0, 0);
+    k->jpa = res_col(t, "participation", NULL, "participation", NULL, RES_C_NUM, 6, 0, 0);
+}
+
+/* The rows of shape w (of model mo) on the table t: each state's component in display
+ * units, its magnitude, unit, phase and participation. 0, or -1 when out of memory. */
+static int shape_rows(struct res *t, const struct shape_cols *k, const struct model *mo,
+                      const struct shape_view *w)
+{
+    const struct mode_shape *h = &w->sh;
+    for (int j = 0; j < h->n; j++) {
+        if (res_row(t) < 0)
+            return -1;
+        res_set_str(t, k->jm, h->mode);
+        res_set_str(t, k->js, mo->state[j]);
+        res_set_str(t, k->jr, mo->state[h->ref]);
+        res_set_num(t, k->jre, nz(creal(w->v[j])));
+        res_set_num(t, k->jim, nz(cimag(w->v[j])));
+        res_set_num(t, k->jmag, w->mag[j]);
+        res_set_str(t, k->ju, w->unit[j]);
+        res_set_num(t, k->jph, nz(h->phase[j] * 180 / M_PI));
+        res_set_num(t, k->jpa, h->part[j]);
+    }
+    return 0;
+}
+
 int cmd_shape(struct cmd_ctx *c)
 {
     int k = cmd_need_model(c, c->argv[0]);
@@ -182,34 +342,10 @@ int cmd_shape(struct cmd_ctx *c)
     if (norm && (ref = find_state(c, mo, norm)) < 0)
         return -1;
     static struct shape_view sv[MODEL_MAX_N];
-    int fallback[MODEL_MAX_N] = {0}, nv = 0, idx[MODEL_MAX_N];
-    for (int i = 0; i < ms->n; i++) {
-        const struct mode *md = &ms->mode[i];
-        if (want && strcmp(md->name, want))
-            continue;
-        char *err = NULL;
-        int st = shape_view(c->s, k, md, ref, &sv[nv], &err);
-        if (st) {
-            /* the chosen state does not move in this mode: an error for the mode asked
-             * for, else this mode falls back to its own largest state (and says so); any
-             * other failure (out of memory) fails the command */
-            if (st != SHAPE_NOT_MOVING || ref < 0 || want) {
-                cmd_fail(c, "%s", err ? err : "out of memory");
-                free(err);
-                return -1;
-            }
-            free(err);
-            err = NULL;
-            if (shape_view(c->s, k, md, -1, &sv[nv], &err)) { /* its own: out of memory */
-                cmd_fail(c, "%s", err ? err : "out of memory");
-                free(err);
-                return -1;
-            }
-            fallback[nv] = 1;
-        }
-        free(err);
-        idx[nv++] = i;
-    }
+    int fallback[MODEL_MAX_N] = {0}, idx[MODEL_MAX_N];
+    int nv = shape_views(c, k, want, ref, sv, fallback, idx);
+    if (nv < 0)
+        return -1;
     struct res *r = c->result = res_rec();
     if (!r)
         return cmd_fail(c, "out of memory");
@@ -223,98 +359,15 @@ int cmd_shape(struct cmd_ctx *c)
     struct res *t = res_add(r, "rows", NULL, RES_F_JSON, res_table());
     if (!tl || !ml || !t)
         return cmd_fail(c, "out of memory");
-    int jm = res_col(t, "mode", NULL, "mode", NULL, RES_C_STR, 0, 0, 0);
-    int js = res_col(t, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
-    int jr = res_col(t, "ref", NULL, "ref", NULL, RES_C_STR, 0, 0, 0);
-    int jre = res_col(t, "re", NULL, "re", NULL, RES_C_NUM, 6, 0, 0);
-    int jim = res_col(t, "im", NULL, "im", NULL, RES_C_NUM, 6, 0, 0);
-    int jmag = res_col(t, "mag", NULL, "mag", NULL, RES_C_NUM, 6, 0, 0);
-    int ju = res_col(t, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
-    int jph = res_col(t, "phase_deg", NULL, "phase_deg", "deg", RES_C_NUM, 6, 0, 0);
-    int jpa = res_col(t, "participation", NULL, "participation", NULL, RES_C_NUM, 6, 0, 0);
+    struct shape_cols cols;
+    shape_rows_cols(t, &cols);
     for (int q = 0; q < nv; q++) {
-        const struct shape_view *w = &sv[q];
-        const struct mode_shape *h = &w->sh;
         const struct mode *md = &ms->mode[idx[q]];
-        const char *rname = mo->state[h->ref];
-        /* text */
-        struct res *mt = res_push(tl, res_rec());
-        if (!mt)
+        if (shape_text(tl, mo, md, &sv[q], norm, fallback[q]))
             return cmd_fail(c, "out of memory");
-        char lam[96];
-        root_text(lam, sizeof lam, md->lambda, md->oscillatory);
-        res_title(mt, "%s (%s): normalized to %s%s", h->mode, lam, rname,
-                  norm ? "" : " (largest participation)");
-        if (fallback[q])
-            res_note(mt, "%s does not move in %s: normalized to %s instead", norm, h->mode,
-                     rname);
-        struct res *tt = res_add(mt, "shape", NULL, 0, res_table());
-        if (tt) {
-            char mh[2 * MODEL_LABEL_MAX + 8];
-            snprintf(mh, sizeof mh, "|x/%s|", rname);
-            int cs = res_col(tt, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
-            int cm = res_col(tt, "mag", NULL, mh, NULL, RES_C_NUM, 4, 0, 0);
-            int cu = res_col(tt, "unit", NULL, "unit", NULL, RES_C_STR, 0, 2, 0);
-            int cp = res_col(tt, "phase_deg", NULL, "phase", "deg", RES_C_NUM, 4, 0, 0);
-            int cq = res_col(tt, "participation", NULL, "participation", NULL, RES_C_NUM, 3,
-                             1, 0);
-            res_col_right(tt, cm);
-            res_col_right(tt, cp);
-            res_col_right(tt, cq);
-            for (int j = 0; j < h->n; j++) {
-                res_row(tt);
-                res_set_str(tt, cs, mo->state[j]);
-                res_set_num(tt, cm, w->mag[j]);
-                res_set_str(tt, cu, w->unit[j]);
-                res_set_num(tt, cp, nz(h->phase[j] * 180 / M_PI));
-                res_set_num(tt, cq, h->part[j]);
-            }
-        }
-        for (int i = 0; i < h->nratio; i++) {
-            const struct shape_ratio *ra = &h->ratio[i];
-            char a[40], ph[160];
-            phase_words(ph, sizeof ph, mo->state[ra->num], mo->state[ra->den],
-                        ra->phase * 180 / M_PI);
-            res_note(mt, "|%s| = %s%s%s; %s", ra->name, out_num(a, sizeof a, w->ratio_mag[i], 4),
-                     *w->ratio_unit[i] ? " " : "", w->ratio_unit[i], ph);
-        }
-        tl->failed |= mt->failed;
-        /* JSON */
-        struct res *mj = res_push(ml, res_rec());
-        res_add(mj, "mode", NULL, 0, res_str(h->mode));
-        res_add(mj, "re", NULL, 0, res_num(creal(md->lambda), 6));
-        res_add(mj, "im", NULL, 0, res_num(nz(cimag(md->lambda)), 6));
-        res_add(mj, "ref", NULL, 0, res_str(rname));
-        struct res *rl = res_add(mj, "ratios", NULL, 0, res_list());
-        for (int i = 0; i < h->nratio; i++) {
-            const struct shape_ratio *ra = &h->ratio[i];
-            struct res *o = res_push(rl, res_rec());
-            res_add(o, "name", NULL, 0, res_str(ra->name));
-            res_add(o, "num", NULL, 0, res_str(mo->state[ra->num]));
-            res_add(o, "den", NULL, 0, res_str(mo->state[ra->den]));
-            res_add(o, "mag", NULL, 0, res_num(w->ratio_mag[i], 6));
-            res_add(o, "unit", NULL, 0, res_str(w->ratio_unit[i]));
-            res_add(o, "phase_deg", NULL, 0, res_num(ra->phase * 180 / M_PI, 6));
-            if (rl && o)
-                rl->failed |= o->failed;
-        }
-        if (mj && rl)
-            mj->failed |= rl->failed;
-        if (ml && mj)
-            ml->failed |= mj->failed;
-        for (int j = 0; j < h->n; j++) {
-            if (res_row(t) < 0)
-                return cmd_fail(c, "out of memory");
-            res_set_str(t, jm, h->mode);
-            res_set_str(t, js, mo->state[j]);
-            res_set_str(t, jr, rname);
-            res_set_num(t, jre, nz(creal(w->v[j])));
-            res_set_num(t, jim, nz(cimag(w->v[j])));
-            res_set_num(t, jmag, w->mag[j]);
-            res_set_str(t, ju, w->unit[j]);
-            res_set_num(t, jph, nz(h->phase[j] * 180 / M_PI));
-            res_set_num(t, jpa, h->part[j]);
-        }
+        shape_json(ml, mo, md, &sv[q]);
+        if (shape_rows(t, &cols, mo, &sv[q]))
+            return cmd_fail(c, "out of memory");
     }
     r->failed |= tl->failed | ml->failed;
     return 0;
