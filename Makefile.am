@@ -303,6 +303,8 @@ TESTS += tests/version.sh
 EXTRA_DIST += tests/version.sh
 TESTS += tests/plotsweep.sh
 EXTRA_DIST += tests/plotsweep.sh
+TESTS += tests/plotmods.sh
+EXTRA_DIST += tests/plotmods.sh
 
 # ---- benchmarks (not timed tests): make bench ---------------------------------------
 EXTRA_PROGRAMS = tests/bench/bench_core
