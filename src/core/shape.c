@@ -100,11 +100,15 @@ int shape_compute(const struct model *mo, const struct modes *ms, int ref_state,
             sh->kind[k] = shape_state_kind(mo->state[k]);
             /* the default reference: of the states that move (a defective root's
              * participation, l^H r ~ 0, can favour one that does not) */
-            if (ref_state < 0 && sh->part[k] > best && cabs(vr[k]) > 1e-12 * vmax) {
+            if (cabs(vr[k]) > 1e-12 * vmax && sh->part[k] > best)
                 best = sh->part[k];
-                ref = k;
-            }
         }
+        /* the first moving state within SHAPE_TIE of the largest participation: a tie (a
+         * 2nd-order pair's 0.5 and 0.5) goes to the model's order, not to the last bits of
+         * the eigenvectors, which differ between LAPACK builds */
+        for (int k = 0; ref_state < 0 && ref < 0 && k < mo->n; k++)
+            if (cabs(vr[k]) > 1e-12 * vmax && sh->part[k] >= best * (1 - SHAPE_TIE))
+                ref = k;
         if (ref < 0)
             ref = 0;
         if (!(cabs(vr[ref]) > 1e-12 * vmax)) {

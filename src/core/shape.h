@@ -45,6 +45,8 @@ struct mode_shape {
 /* The kind of the state called name (beta, phi, ... angles; p, q, r rates). */
 enum shape_kind shape_state_kind(const char *name);
 
+/* Participations closer than this, relative, are a tie for the default reference state. */
+#define SHAPE_TIE 1e-9
 #define SHAPE_NOT_MOVING (-2) /* shape_compute: ref_state does not move in a mode */
 
 /* The shapes of the modes ms of model mo (as modes_identify gave them), into out[] (at

@@ -44,7 +44,10 @@ START_TEST(normalized_eigenvectors_and_participation)
             double sum = 0, norm = 0, res = 0;
             for (int k = 0; k < h->n; k++) {
                 sum += h->part[k];
-                ck_assert(h->part[k] <= h->part[h->ref]);
+                ck_assert(h->part[k] <= h->part[h->ref] / (1 - SHAPE_TIE));
+                /* a state before the reference is not within the tie of its participation */
+                ck_assert(k >= h->ref || h->part[k] < h->part[h->ref] * (1 - SHAPE_TIE) ||
+                          h->mag[k] <= 1e-12);
                 norm += h->mag[k] * h->mag[k];
                 assert_near(h->mag[k], cabs(h->v[k]), 1e-15);
                 double complex row = 0;
@@ -62,6 +65,25 @@ START_TEST(normalized_eigenvectors_and_participation)
     ck_assert_int_eq(shape_state_kind("beta"), SHAPE_ANGLE);
     ck_assert_int_eq(shape_state_kind("p"), SHAPE_RATE);
     ck_assert_int_eq(shape_state_kind("u"), SHAPE_OTHER);
+}
+END_TEST
+
+/* A 2nd-order pair's participations tie (0.5 and 0.5 in theory, equal to the last bits or
+ * not as the LAPACK build has it): the default reference is the model's first state, r of
+ * the bizjet's dr, (r, beta). */
+START_TEST(tied_participation_takes_the_first_state)
+{
+    static struct analysis an;
+    bizjet(&an);
+    int i = analysis_find(&an, "dr");
+    ck_assert_int_ge(i, 0);
+    struct mode_shape sh[MODEL_MAX_N];
+    char *err = NULL;
+    int ns = shape_compute(&an.model[i], &an.modes[i], -1, sh, MODEL_MAX_N, &err);
+    ck_assert_int_eq(ns, 1);
+    assert_near(sh[0].part[0], 0.5, 1e-12);
+    assert_near(sh[0].part[1], 0.5, 1e-12);
+    ck_assert_str_eq(an.model[i].state[sh[0].ref], "r");
 }
 END_TEST
 
@@ -226,6 +248,7 @@ int main(void)
     Suite *s = suite_create("shape");
     TCase *tc = tcase_create("shape");
     tcase_add_test(tc, normalized_eigenvectors_and_participation);
+    tcase_add_test(tc, tied_participation_takes_the_first_state);
     tcase_add_test(tc, bizjet_dutch_roll_phi_beta);
     tcase_add_test(tc, reference_that_does_not_move_is_refused);
     tcase_add_test(tc, phase_in_half_open_interval);
