@@ -330,6 +330,32 @@ static const char *sim_text_unit(const struct model *mo, const char *name, int u
     return mo->time_unit_s > 0 ? "U0" : u;
 }
 
+/* SIM_FINAL_ZERO: a final value within this of the state's peak, relative, is the
+ * integration's rounding of 0 (a rate that settles, -9e-14 deg/s after a 23 deg/s peak) and
+ * is shown as 0, the same from any LAPACK build. */
+#define SIM_FINAL_ZERO 1e-9
+
+/* The peaks table's row of state j of r: its name and unit u, the peak (largest |x|) and
+ * its time, the final value, in the unit of scale. */
+static void peak_row(struct res *pk, const struct sim_result *r, int j, const char *name,
+                     const char *u, double scale)
+{
+    int ip = 0;
+    for (int i = 1; i < r->npts; i++)
+        if (fabs(r->x[(size_t)i * r->n + j]) > fabs(r->x[(size_t)ip * r->n + j]))
+            ip = i;
+    double peak = r->x[(size_t)ip * r->n + j];
+    double fin = r->x[(size_t)(r->npts - 1) * r->n + j];
+    if (fabs(fin) <= SIM_FINAL_ZERO * fabs(peak))
+        fin = 0;
+    res_row(pk);
+    res_set_str(pk, 0, name);
+    res_set_str(pk, 1, u);
+    res_set_num(pk, 2, peak * scale);
+    res_set_num(pk, 3, r->t[ip]);
+    res_set_num(pk, 4, fin * scale);
+}
+
 static int sim_nonlinear(struct cmd_ctx *c);
 
 /* sim KIND MODEL ... (sim nonlinear KIND ...: sim_nonlinear) */
@@ -408,18 +434,9 @@ int cmd_sim(struct cmd_ctx *c)
     if (!scale && res)
         res->failed = 1;
     for (int j = 0; j < r.n && scale; j++) {
-        int ip = 0;
-        for (int i = 1; i < r.npts; i++)
-            if (fabs(r.x[(size_t)i * r.n + j]) > fabs(r.x[(size_t)ip * r.n + j]))
-                ip = i;
         const char *u = sim_text_unit(mo, mo->state[j], us, &scale[j]);
         res_col(se, mo->state[j], NULL, mo->state[j], u, RES_C_NUM, 6, 0, 0);
-        res_row(pk);
-        res_set_str(pk, 0, mo->state[j]);
-        res_set_str(pk, 1, u);
-        res_set_num(pk, 2, r.x[(size_t)ip * r.n + j] * scale[j]);
-        res_set_num(pk, 3, r.t[ip]);
-        res_set_num(pk, 4, r.x[(size_t)(r.npts - 1) * r.n + j] * scale[j]);
+        peak_row(pk, &r, j, mo->state[j], u, scale[j]);
     }
     for (int i = 0; i < r.npts && scale && bulk; i++) {
         if (res_row(se) < 0)
@@ -653,18 +670,9 @@ static int sim_nonlinear(struct cmd_ctx *c)
     res_col(se, "t", NULL, "t", "s", RES_C_NUM, 6, 0, 0);
     double scale[MODEL_MAX_N];
     for (int j = 0; j < r.n; j++) {
-        int ip = 0;
-        for (int i = 1; i < r.npts; i++)
-            if (fabs(r.x[(size_t)i * r.n + j]) > fabs(r.x[(size_t)ip * r.n + j]))
-                ip = i;
         const char *u = sim_text_unit(mo, mo->state[j], us, &scale[j]);
         res_col(se, mo->state[j], NULL, mo->state[j], u, RES_C_NUM, 6, 0, 0);
-        res_row(pk);
-        res_set_str(pk, 0, mo->state[j]);
-        res_set_str(pk, 1, u);
-        res_set_num(pk, 2, r.x[(size_t)ip * r.n + j] * scale[j]);
-        res_set_num(pk, 3, r.t[ip]);
-        res_set_num(pk, 4, r.x[(size_t)(r.npts - 1) * r.n + j] * scale[j]);
+        peak_row(pk, &r, j, mo->state[j], u, scale[j]);
     }
     for (int i = 0; i < r.npts && bulk; i++) {
         if (res_row(se) < 0)
