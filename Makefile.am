@@ -66,81 +66,40 @@ check_PROGRAMS = tests/numdiff
 tests_numdiff_SOURCES = tests/numdiff.c
 check_PROGRAMS += tests/peakrss
 tests_peakrss_SOURCES = tests/peakrss.c
-# the unit tests need Check (configure's HAVE_CHECK); without it they are not built and
-# tests/nocheck.sh reports them skipped
+# the unit tests (Check), one line each: automake builds each from tests/unit/NAME.c and
+# links it with LDADD (the library and Check). Without Check (configure's HAVE_CHECK) they
+# are not built and tests/nocheck.sh reports them skipped
+UNIT_TESTS =
+UNIT_TESTS += tests/unit/test_num
+UNIT_TESTS += tests/unit/test_core
+UNIT_TESTS += tests/unit/test_io
+UNIT_TESTS += tests/unit/test_cmd
+UNIT_TESTS += tests/unit/test_plot
+UNIT_TESTS += tests/unit/test_tfsim
+UNIT_TESTS += tests/unit/test_journal
+UNIT_TESTS += tests/unit/test_analysis
+UNIT_TESTS += tests/unit/test_save
+UNIT_TESTS += tests/unit/test_track
+UNIT_TESTS += tests/unit/test_descr
+UNIT_TESTS += tests/unit/test_numparse
+UNIT_TESTS += tests/unit/test_result
+UNIT_TESTS += tests/unit/test_hq
+UNIT_TESTS += tests/unit/test_shape
+UNIT_TESTS += tests/unit/test_gsl
+UNIT_TESTS += tests/unit/test_rigid
+UNIT_TESTS += tests/unit/test_f16
+UNIT_TESTS += tests/unit/test_lin6
+UNIT_TESTS += tests/unit/test_linturn
+UNIT_TESTS += tests/unit/test_sweep
+UNIT_TESTS += tests/unit/test_sens
+UNIT_TESTS += tests/unit/test_plotshape
+noinst_HEADERS = tests/unit/testutil.h
+AM_CFLAGS += $(CHECK_CFLAGS)
+LDADD = $(LIBSPLANE_LIBS) $(CHECK_LIBS)
+tests_numdiff_LDADD =
+tests_peakrss_LDADD =
 if HAVE_CHECK
-check_PROGRAMS += tests/unit/test_num tests/unit/test_core tests/unit/test_io \
-	tests/unit/test_cmd tests/unit/test_plot tests/unit/test_tfsim \
-	tests/unit/test_journal tests/unit/test_analysis tests/unit/test_save tests/unit/test_track
-check_PROGRAMS += tests/unit/test_descr
-tests_unit_test_descr_SOURCES = tests/unit/test_descr.c tests/unit/testutil.h
-tests_unit_test_descr_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_descr_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_numparse
-tests_unit_test_numparse_SOURCES = tests/unit/test_numparse.c tests/unit/testutil.h
-tests_unit_test_numparse_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_numparse_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_result
-tests_unit_test_result_SOURCES = tests/unit/test_result.c tests/unit/testutil.h
-tests_unit_test_result_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_result_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_hq tests/unit/test_shape
-tests_unit_test_hq_SOURCES = tests/unit/test_hq.c tests/unit/testutil.h
-tests_unit_test_hq_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_hq_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_shape_SOURCES = tests/unit/test_shape.c tests/unit/testutil.h
-tests_unit_test_shape_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_shape_LDADD = $(TEST_UNIT_LDADD)
-TEST_UNIT_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-TEST_UNIT_LDADD = $(LIBSPLANE_LIBS) $(CHECK_LIBS)
-tests_unit_test_num_SOURCES = tests/unit/test_num.c tests/unit/testutil.h
-tests_unit_test_num_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_num_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_core_SOURCES = tests/unit/test_core.c tests/unit/testutil.h
-tests_unit_test_core_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_core_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_io_SOURCES = tests/unit/test_io.c tests/unit/testutil.h
-tests_unit_test_io_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_io_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_cmd_SOURCES = tests/unit/test_cmd.c tests/unit/testutil.h
-tests_unit_test_cmd_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_cmd_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_plot_SOURCES = tests/unit/test_plot.c tests/unit/testutil.h
-tests_unit_test_plot_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_plot_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_analysis_SOURCES = tests/unit/test_analysis.c tests/unit/testutil.h
-tests_unit_test_analysis_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_analysis_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_save_SOURCES = tests/unit/test_save.c tests/unit/testutil.h
-tests_unit_test_save_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_save_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_track_SOURCES = tests/unit/test_track.c tests/unit/testutil.h
-tests_unit_test_track_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_track_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_gsl tests/unit/test_rigid
-tests_unit_test_gsl_SOURCES = tests/unit/test_gsl.c tests/unit/testutil.h
-tests_unit_test_gsl_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_gsl_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_rigid_SOURCES = tests/unit/test_rigid.c tests/unit/testutil.h
-tests_unit_test_rigid_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_rigid_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_f16 tests/unit/test_lin6
-tests_unit_test_lin6_SOURCES = tests/unit/test_lin6.c tests/unit/testutil.h
-tests_unit_test_lin6_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_lin6_LDADD = $(TEST_UNIT_LDADD)
-check_PROGRAMS += tests/unit/test_linturn
-tests_unit_test_linturn_SOURCES = tests/unit/test_linturn.c tests/unit/testutil.h
-tests_unit_test_linturn_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_linturn_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_f16_SOURCES = tests/unit/test_f16.c tests/unit/testutil.h
-tests_unit_test_f16_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_f16_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_tfsim_SOURCES = tests/unit/test_tfsim.c tests/unit/testutil.h
-tests_unit_test_tfsim_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_tfsim_LDADD = $(TEST_UNIT_LDADD)
-tests_unit_test_journal_SOURCES = tests/unit/test_journal.c tests/unit/testutil.h
-tests_unit_test_journal_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_journal_LDADD = $(TEST_UNIT_LDADD)
+check_PROGRAMS += $(UNIT_TESTS)
 endif
 
 noinst_PROGRAMS = doc/gendoc
@@ -150,18 +109,7 @@ doc_gendoc_LDADD = $(LIBSPLANE_LIBS)
 # one test per line (and a += per branch) keeps merges of parallel work clean
 TESTS =
 if HAVE_CHECK
-TESTS += tests/unit/test_num
-TESTS += tests/unit/test_core
-TESTS += tests/unit/test_io
-TESTS += tests/unit/test_cmd
-TESTS += tests/unit/test_plot
-TESTS += tests/unit/test_tfsim
-TESTS += tests/unit/test_journal
-TESTS += tests/unit/test_analysis
-TESTS += tests/unit/test_save
-TESTS += tests/unit/test_track
-TESTS += tests/unit/test_descr
-TESTS += tests/unit/test_numparse
+TESTS += $(UNIT_TESTS)
 else
 TESTS += tests/nocheck.sh
 endif
@@ -183,26 +131,12 @@ TESTS += tests/tuibuf.sh
 TESTS += tests/hup.sh
 TESTS += tests/interrupt.sh
 TESTS += tests/odestop.sh
-if HAVE_CHECK
-TESTS += tests/unit/test_hq
-TESTS += tests/unit/test_shape
-endif
 TESTS += tests/editing.sh
 TESTS += tests/prompt.sh
-if HAVE_CHECK
-TESTS += tests/unit/test_result
-endif
 TESTS += tests/width.sh
 TESTS += tests/export.sh
 TESTS += tests/simcsv.sh
 TESTS += tests/textjson.sh
-if HAVE_CHECK
-TESTS += tests/unit/test_gsl
-TESTS += tests/unit/test_rigid
-TESTS += tests/unit/test_f16
-TESTS += tests/unit/test_lin6
-TESTS += tests/unit/test_linturn
-endif
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 AM_TESTS_ENVIRONMENT = top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	export top_srcdir top_builddir;
@@ -346,24 +280,5 @@ doc: doc/gendoc
 	sh $(top_srcdir)/doc/mkdoc.sh ./doc/gendoc $(top_srcdir) $(top_srcdir)/doc
 
 .PHONY: demo doc bench doc-images
-if HAVE_CHECK
-check_PROGRAMS += tests/unit/test_sweep
-tests_unit_test_sweep_SOURCES = tests/unit/test_sweep.c tests/unit/testutil.h
-tests_unit_test_sweep_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_sweep_LDADD = $(TEST_UNIT_LDADD)
-TESTS += tests/unit/test_sweep
-check_PROGRAMS += tests/unit/test_sens
-tests_unit_test_sens_SOURCES = tests/unit/test_sens.c tests/unit/testutil.h
-tests_unit_test_sens_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_sens_LDADD = $(TEST_UNIT_LDADD)
-TESTS += tests/unit/test_sens
-endif
 TESTS += tests/sens.sh
 EXTRA_DIST += tests/sens.sh
-if HAVE_CHECK
-check_PROGRAMS += tests/unit/test_plotshape
-tests_unit_test_plotshape_SOURCES = tests/unit/test_plotshape.c tests/unit/testutil.h
-tests_unit_test_plotshape_CFLAGS = $(TEST_UNIT_CFLAGS)
-tests_unit_test_plotshape_LDADD = $(TEST_UNIT_LDADD)
-TESTS += tests/unit/test_plotshape
-endif
