@@ -59,8 +59,8 @@ int cmd_hq_args(struct cmd_ctx *c, int argc, char *const *argv, enum hq_class *c
 
 double cmd_hq_n_alpha(const struct vehicle *v, const struct analysis *an)
 {
-    enum lat_source src = vehicle_lon_source(v);
-    if (src == LAT_DERIVATIVES || src == LAT_COEFFICIENTS) {
+    enum axis_source src = vehicle_lon_source(v);
+    if (src == AXIS_DERIVATIVES || src == AXIS_COEFFICIENTS) {
         struct lon_derivs d;
         char *err = NULL;
         if (vehicle_lon_raw(v, &d, &err) == 0)
@@ -68,7 +68,7 @@ double cmd_hq_n_alpha(const struct vehicle *v, const struct analysis *an)
         free(err);
         return NAN;
     }
-    if (src == LAT_STATESPACE) {
+    if (src == AXIS_STATESPACE) {
         int k = analysis_find(an, "lon");
         if (k >= 0)
             return hq_n_alpha_model(&an->model[k], vehicle_get(v, P_V), vehicle_get(v, P_G));

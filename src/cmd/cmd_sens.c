@@ -29,11 +29,11 @@ static int refuse(struct cmd_ctx *c, int k)
         return cmd_fail(c, "model '%s' is an approximation of '%s'; sens differentiates the "
                            "full models built from parameters (sens %s)",
                         name, an->model[par].name, an->model[par].name);
-    enum lat_source src = !strcmp(name, "lat")   ? vehicle_lat_source(v)
+    enum axis_source src = !strcmp(name, "lat")   ? vehicle_lat_source(v)
                           : !strcmp(name, "lon") ? vehicle_lon_source(v)
-                          : an->prime[k]         ? LAT_HYDRO
-                                                 : LAT_STATESPACE;
-    if (src == LAT_HYDRO)
+                          : an->prime[k]         ? AXIS_HYDRO
+                                                 : AXIS_STATESPACE;
+    if (src == AXIS_HYDRO)
         return cmd_fail(c, "model '%s' is an underwater vehicle's (the NCSL 287-76 "
                            "hydrodynamic equations): sens has the analytic derivatives of "
                            "the aircraft lat and lon models only, not of those equations",
@@ -49,14 +49,14 @@ static int refuse(struct cmd_ctx *c, int k)
 static int sens_can(const struct session *s, int k)
 {
     const char *name = s->an->model[k].name;
-    enum lat_source src;
+    enum axis_source src;
     if (!strcmp(name, "lat"))
         src = vehicle_lat_source(s->veh);
     else if (!strcmp(name, "lon"))
         src = vehicle_lon_source(s->veh);
     else
         return 0;
-    return src == LAT_DERIVATIVES || src == LAT_COEFFICIENTS;
+    return src == AXIS_DERIVATIVES || src == AXIS_COEFFICIENTS;
 }
 
 /* "-0.116 ± 1.39j" or "-1.203" for a root. */

@@ -184,8 +184,8 @@ static int derivative_rows(struct cmd_ctx *c, struct drow *rows, int *primed_any
     int n = 0;
     char *err = NULL;
     *primed_any = 0;
-    enum lat_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
-    if (ls == LAT_DERIVATIVES || ls == LAT_COEFFICIENTS) {
+    enum axis_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
+    if (ls == AXIS_DERIVATIVES || ls == AXIS_COEFFICIENTS) {
         struct lat_derivs raw, pr;
         if (vehicle_lat_raw(v, &raw, &err))
             goto fail;
@@ -199,7 +199,7 @@ static int derivative_rows(struct cmd_ctx *c, struct drow *rows, int *primed_any
         for (int i = 0; i < 15; i++)
             rows[n++] = (struct drow){vehicle_lat_ids[i], rv[i], pv[i]};
     }
-    if (os == LAT_DERIVATIVES || os == LAT_COEFFICIENTS) {
+    if (os == AXIS_DERIVATIVES || os == AXIS_COEFFICIENTS) {
         struct lon_derivs d;
         if (vehicle_lon_raw(v, &d, &err))
             goto fail;
@@ -208,7 +208,7 @@ static int derivative_rows(struct cmd_ctx *c, struct drow *rows, int *primed_any
         for (int i = 0; i < 16; i++)
             rows[n++] = (struct drow){vehicle_lon_ids[i], val[i], NAN};
     }
-    if (ls == LAT_HYDRO)
+    if (ls == AXIS_HYDRO)
         for (int i = 0; i < P_COUNT; i++)
             if (strcmp(param_table[i].section, "hydrodynamic") == 0)
                 rows[n++] = (struct drow){(enum param_id)i, vehicle_get(v, (enum param_id)i), NAN};
@@ -231,8 +231,8 @@ static int show_derivatives(struct cmd_ctx *c)
     if (n < 0)
         return -1;
     const struct vehicle *v = c->s->veh;
-    int latc = vehicle_lat_source(v) == LAT_COEFFICIENTS;
-    int lonc = vehicle_lon_source(v) == LAT_COEFFICIENTS;
+    int latc = vehicle_lat_source(v) == AXIS_COEFFICIENTS;
+    int lonc = vehicle_lon_source(v) == AXIS_COEFFICIENTS;
     struct res *r = c->result = res_rec();
     res_add(r, "what", NULL, RES_F_JSON, res_str("derivatives"));
     struct res *vals = res_add(r, "values", NULL, RES_F_JSON, res_rec());

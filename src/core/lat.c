@@ -221,8 +221,8 @@ static void add_lat_approx(struct analysis *an, const struct model *lat, double 
  * derivatives or coefficients (primed: vehicle_lat_prime). */
 int analysis_build_lat(struct analysis *an, struct analysis_ctx *cx, char **err)
 {
-    enum lat_source src = vehicle_lat_source(cx->v);
-    if (src != LAT_DERIVATIVES && src != LAT_COEFFICIENTS)
+    enum axis_source src = vehicle_lat_source(cx->v);
+    if (src != AXIS_DERIVATIVES && src != AXIS_COEFFICIENTS)
         return 0;
     struct lat_derivs d;
     if (vehicle_lat_raw(cx->v, &d, err) || vehicle_lat_prime(cx->v, &d, err))

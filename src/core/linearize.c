@@ -472,8 +472,8 @@ int analysis_lin_deferrable(struct analysis_ctx *cx, unsigned *avail)
     }
     struct rigid_model rm;
     char *e = NULL;
-    if (v->tabs || vehicle_lon_source(v) != LAT_COEFFICIENTS ||
-        vehicle_lat_source(v) != LAT_COEFFICIENTS || isnan(vehicle_get(v, P_V)))
+    if (v->tabs || vehicle_lon_source(v) != AXIS_COEFFICIENTS ||
+        vehicle_lat_source(v) != AXIS_COEFFICIENTS || isnan(vehicle_get(v, P_V)))
         return 0;
     if (rigid_from_vehicle(v, &rm, &e)) {
         free(e);
@@ -514,10 +514,10 @@ int analysis_build_lin(struct analysis *an, struct analysis_ctx *cx, char **err)
     char *why = NULL;
     if (!cx->lin) { /* the tab builder linearized a tabulated vehicle already, unless
                      * this builder runs on its own (analysis_complete) */
-        if (!v->tabs && vehicle_lon_source(v) != LAT_COEFFICIENTS)
+        if (!v->tabs && vehicle_lon_source(v) != AXIS_COEFFICIENTS)
             return 0;
         struct rigid_model rm;
-        int rc = !v->tabs && vehicle_lat_source(v) != LAT_COEFFICIENTS
+        int rc = !v->tabs && vehicle_lat_source(v) != AXIS_COEFFICIENTS
                      ? (err_set(&why, "they need [lateral.coefficients] too (without them "
                                       "lat6 would have no lateral aerodynamics)"), 1)
                  : rigid_from_vehicle(v, &rm, &why) ? 1

@@ -125,8 +125,8 @@ static void add_lon_approx(struct analysis *an, const struct model *lon, double 
  * cx->ld for lon_approx. */
 int analysis_build_lon(struct analysis *an, struct analysis_ctx *cx, char **err)
 {
-    enum lat_source src = vehicle_lon_source(cx->v);
-    if (src != LAT_DERIVATIVES && src != LAT_COEFFICIENTS)
+    enum axis_source src = vehicle_lon_source(cx->v);
+    if (src != AXIS_DERIVATIVES && src != AXIS_COEFFICIENTS)
         return 0;
     if (vehicle_lon_raw(cx->v, &cx->ld, err))
         return -1;

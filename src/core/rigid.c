@@ -96,11 +96,11 @@ int rigid_from_vehicle(const struct vehicle *v, struct rigid_model *rm, char **e
             return err_set(err, "the nonlinear model needs m (or W) in [mass]");
         return from_tables(v, rm, err);
     }
-    if (vehicle_lon_source(v) != LAT_COEFFICIENTS)
+    if (vehicle_lon_source(v) != AXIS_COEFFICIENTS)
         return err_set(err, "the nonlinear model needs [longitudinal.coefficients] (lift, drag "
                             "and pitching moment about a reference condition)");
-    int lat = vehicle_lat_source(v) == LAT_COEFFICIENTS;
-    if (lat == 0 && vehicle_lat_source(v) != LAT_NONE)
+    int lat = vehicle_lat_source(v) == AXIS_COEFFICIENTS;
+    if (lat == 0 && vehicle_lat_source(v) != AXIS_NONE)
         return err_set(err, "the nonlinear model needs its lateral aerodynamics as "
                             "[lateral.coefficients], not dimensional derivatives");
     rm->us = vehicle_get(v, P_UNITS) == VU_US;

@@ -117,7 +117,7 @@ static void lat_tangent(const struct vehicle *v, enum param_id id, double *a, do
                                           P_CLR,    P_CNBETA, P_CNP, P_CNR};
     struct tan ixx = T(NAN, 0), izz = T(NAN, 0), ixz = T(0, 0);
     int have_i = tinertia(v, id, &ixx, &izz, &ixz) == 0;
-    if (vehicle_lat_source(v) == LAT_DERIVATIVES) {
+    if (vehicle_lat_source(v) == AXIS_DERIVATIVES) {
         for (int k = 0; k < 9; k++)
             d[k] = P(v, deriv[k], id);
     } else {
@@ -157,7 +157,7 @@ static void lon_tangent(const struct vehicle *v, enum param_id id, double *a, do
     struct tan th = T(vehicle_get(v, P_THETA0) * DEG, id == P_THETA0 ? DEG : 0);
     /* Xu Xw Zu Zw Zwd Zq Mu Mw Mwd Mq */
     struct tan d[10];
-    if (vehicle_lon_source(v) == LAT_DERIVATIVES) {
+    if (vehicle_lon_source(v) == AXIS_DERIVATIVES) {
         for (int k = 0; k < 10; k++)
             d[k] = P(v, vehicle_lon_ids[k], id);
     } else {
@@ -201,10 +201,10 @@ static void lon_tangent(const struct vehicle *v, enum param_id id, double *a, do
 /* Which axis model names: 1 lat, 2 lon, 0 neither (with *err). */
 static int axis_of(const struct vehicle *v, const char *model, char **err)
 {
-    enum lat_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
-    if (strcmp(model, "lat") == 0 && (ls == LAT_DERIVATIVES || ls == LAT_COEFFICIENTS))
+    enum axis_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
+    if (strcmp(model, "lat") == 0 && (ls == AXIS_DERIVATIVES || ls == AXIS_COEFFICIENTS))
         return 1;
-    if (strcmp(model, "lon") == 0 && (os == LAT_DERIVATIVES || os == LAT_COEFFICIENTS))
+    if (strcmp(model, "lon") == 0 && (os == AXIS_DERIVATIVES || os == AXIS_COEFFICIENTS))
         return 2;
     err_set(err, "sens: model '%s' has no analytic derivatives here (sensitivities are "
                  "computed for the lat and lon models built from derivatives or coefficients)",
@@ -230,7 +230,7 @@ int sens_params(const struct vehicle *v, const char *model, enum param_id *ids, 
     add(ids, &n, P_V);
     add(ids, &n, P_G);
     add(ids, &n, P_THETA0);
-    int coef = (ax == 1 ? vehicle_lat_source(v) : vehicle_lon_source(v)) == LAT_COEFFICIENTS;
+    int coef = (ax == 1 ? vehicle_lat_source(v) : vehicle_lon_source(v)) == AXIS_COEFFICIENTS;
     if (ax == 1) {
         static const enum param_id deriv[9] = {P_YBETA, P_YP, P_YR, P_LBETA, P_LP,
                                                P_LR,    P_NBETA, P_NP, P_NR};

@@ -566,12 +566,12 @@ static int check_spec(const struct vehicle *v, const struct sweep_spec *spec, st
             return -1;
         }
         snprintf(c->name[c->nm], MODEL_NAME_MAX, "%s", nm);
-        enum lat_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
+        enum axis_source ls = vehicle_lat_source(v), os = vehicle_lon_source(v);
         int full = a->parent[k][0] == 0;
         c->fast[c->nm] = FAST_NONE;
-        if (full && strcmp(nm, "lat") == 0 && (ls == LAT_DERIVATIVES || ls == LAT_COEFFICIENTS))
+        if (full && strcmp(nm, "lat") == 0 && (ls == AXIS_DERIVATIVES || ls == AXIS_COEFFICIENTS))
             c->fast[c->nm] = FAST_LAT;
-        if (full && strcmp(nm, "lon") == 0 && (os == LAT_DERIVATIVES || os == LAT_COEFFICIENTS))
+        if (full && strcmp(nm, "lon") == 0 && (os == AXIS_DERIVATIVES || os == AXIS_COEFFICIENTS))
             c->fast[c->nm] = FAST_LON;
         c->nm++;
     }

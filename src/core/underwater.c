@@ -181,7 +181,7 @@ static int uw_models(const struct vehicle *v, struct model *lon, struct model *l
  * coefficients, the prime-system twins marked as such. */
 int analysis_build_uw(struct analysis *an, struct analysis_ctx *cx, char **err)
 {
-    if (vehicle_lat_source(cx->v) != LAT_HYDRO)
+    if (vehicle_lat_source(cx->v) != AXIS_HYDRO)
         return 0;
     _Static_assert(ANALYSIS_N_UW_FULL == 4, "uw_models fills lon, lat, lon_nd and lat_nd");
     struct model *m[ANALYSIS_N_UW_FULL];

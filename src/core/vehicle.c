@@ -155,25 +155,25 @@ static int has_ss(const struct vehicle *v, const char *name)
 
 /* Where an axis's model comes from: its [statespace.NAME], else [hydrodynamic], else its
  * derivative section, else its coefficient section. */
-static enum lat_source axis_source(const struct vehicle *v, const char *ss, int deriv, int coef)
+static enum axis_source axis_source(const struct vehicle *v, const char *ss, int deriv, int coef)
 {
     if (has_ss(v, ss))
-        return LAT_STATESPACE;
+        return AXIS_STATESPACE;
     if (vehicle_section_used(v, VEH_SEC_HYDRO))
-        return LAT_HYDRO;
+        return AXIS_HYDRO;
     if (vehicle_section_used(v, deriv))
-        return LAT_DERIVATIVES;
+        return AXIS_DERIVATIVES;
     if (vehicle_section_used(v, coef))
-        return LAT_COEFFICIENTS;
-    return LAT_NONE;
+        return AXIS_COEFFICIENTS;
+    return AXIS_NONE;
 }
 
-enum lat_source vehicle_lat_source(const struct vehicle *v)
+enum axis_source vehicle_lat_source(const struct vehicle *v)
 {
     return axis_source(v, "lat", VEH_SEC_LAT, VEH_SEC_LATC);
 }
 
-enum lat_source vehicle_lon_source(const struct vehicle *v)
+enum axis_source vehicle_lon_source(const struct vehicle *v)
 {
     return axis_source(v, "lon", VEH_SEC_LON, VEH_SEC_LONC);
 }
@@ -207,12 +207,12 @@ int vehicle_lon_raw(const struct vehicle *v, struct lon_derivs *d, char **err)
 {
     memset(d, 0, sizeof *d);
     d->CL = d->CD = NAN;
-    enum lat_source src = vehicle_lon_source(v);
-    if (src != LAT_DERIVATIVES && src != LAT_COEFFICIENTS)
+    enum axis_source src = vehicle_lon_source(v);
+    if (src != AXIS_DERIVATIVES && src != AXIS_COEFFICIENTS)
         return err_set(err, "vehicle has no longitudinal derivatives");
     if (trim_condition(v, &d->V, &d->g, &d->theta0, err))
         return -1;
-    if (src == LAT_DERIVATIVES) {
+    if (src == AXIS_DERIVATIVES) {
         double *dst[16] = {&d->Xu,  &d->Xw,  &d->Zu,  &d->Zw,  &d->Zwd, &d->Zq,
                            &d->Mu,  &d->Mw,  &d->Mwd, &d->Mq,  &d->XdE, &d->ZdE,
                            &d->MdE, &d->XdT, &d->ZdT, &d->MdT};
@@ -334,12 +334,12 @@ static int need(const struct vehicle *v, enum param_id id, const char *why, doub
 int vehicle_lat_raw(const struct vehicle *v, struct lat_derivs *d, char **err)
 {
     memset(d, 0, sizeof *d);
-    enum lat_source src = vehicle_lat_source(v);
-    if (src != LAT_DERIVATIVES && src != LAT_COEFFICIENTS)
+    enum axis_source src = vehicle_lat_source(v);
+    if (src != AXIS_DERIVATIVES && src != AXIS_COEFFICIENTS)
         return err_set(err, "vehicle has no lateral derivatives");
     if (trim_condition(v, &d->V, &d->g, &d->theta0, err))
         return -1;
-    if (src == LAT_DERIVATIVES) {
+    if (src == AXIS_DERIVATIVES) {
         d->Yb = vehicle_get(v, P_YBETA);
         d->Yp = vehicle_get(v, P_YP);
         d->Yr = vehicle_get(v, P_YR);
@@ -438,13 +438,13 @@ int vehicle_param_applies(const struct vehicle *v, enum param_id id)
     if (strcmp(param_table[id].section, "tabulated") == 0) /* the tabulated model's scalars */
         return v->tabs != NULL;
     if (strcmp(param_table[id].section, "trim") == 0) /* the nonlinear model's trim */
-        return v->tabs != NULL || vehicle_lon_source(v) == LAT_COEFFICIENTS;
+        return v->tabs != NULL || vehicle_lon_source(v) == AXIS_COEFFICIENTS;
     switch (param_section(id)) {
-    case VEH_SEC_LAT: return vehicle_lat_source(v) == LAT_DERIVATIVES;
-    case VEH_SEC_LATC: return vehicle_lat_source(v) == LAT_COEFFICIENTS;
-    case VEH_SEC_LON: return vehicle_lon_source(v) == LAT_DERIVATIVES;
-    case VEH_SEC_LONC: return vehicle_lon_source(v) == LAT_COEFFICIENTS;
-    case VEH_SEC_HYDRO: return vehicle_lat_source(v) == LAT_HYDRO;
+    case VEH_SEC_LAT: return vehicle_lat_source(v) == AXIS_DERIVATIVES;
+    case VEH_SEC_LATC: return vehicle_lat_source(v) == AXIS_COEFFICIENTS;
+    case VEH_SEC_LON: return vehicle_lon_source(v) == AXIS_DERIVATIVES;
+    case VEH_SEC_LONC: return vehicle_lon_source(v) == AXIS_COEFFICIENTS;
+    case VEH_SEC_HYDRO: return vehicle_lat_source(v) == AXIS_HYDRO;
     default: return 1;
     }
 }

@@ -11,9 +11,10 @@ enum veh_type { VT_AIRCRAFT, VT_UNDERWATER, VT_STATESPACE };
 enum veh_units { VU_SI, VU_US };
 enum veh_axes { VA_STABILITY, VA_BODY };
 
-/* Where the lateral (and the longitudinal) model comes from. LAT_HYDRO: an underwater
- * vehicle's [hydrodynamic] prime coefficients, which give both axes. */
-enum lat_source { LAT_NONE, LAT_DERIVATIVES, LAT_COEFFICIENTS, LAT_STATESPACE, LAT_HYDRO };
+/* Where an axis's model comes from, the lateral (vehicle_lat_source) or the longitudinal
+ * (vehicle_lon_source). AXIS_HYDRO: an underwater vehicle's [hydrodynamic] prime
+ * coefficients, which give both axes. */
+enum axis_source { AXIS_NONE, AXIS_DERIVATIVES, AXIS_COEFFICIENTS, AXIS_STATESPACE, AXIS_HYDRO };
 
 #define VEH_MAX_SS 4
 
@@ -60,7 +61,7 @@ struct lon_derivs {
 
 /* Where the longitudinal model comes from (LAT_* values reused: derivatives, coefficients,
  * [statespace.lon], hydrodynamic). */
-enum lat_source vehicle_lon_source(const struct vehicle *v);
+enum axis_source vehicle_lon_source(const struct vehicle *v);
 
 /* The longitudinal derivatives, as given in [longitudinal] or converted from
  * [longitudinal.coefficients] (doc/theory.md §2). Returns 0, or -1 with *err. */
@@ -111,7 +112,7 @@ void vehicle_set(struct vehicle *v, enum param_id id, double x);
 int vehicle_check_value(enum param_id id, double value, char **err);
 
 /* Where the lateral model comes from, by which sections are present. */
-enum lat_source vehicle_lat_source(const struct vehicle *v);
+enum axis_source vehicle_lat_source(const struct vehicle *v);
 
 /* The unit of parameter id in this vehicle's unit system. */
 const char *vehicle_unit(const struct vehicle *v, enum param_id id);

@@ -225,7 +225,7 @@ static int param_rows(const struct session *s, int *ids)
             ids[n++] = i;
     }
     /* underwater vehicles: their prime coefficients */
-    if (vehicle_lat_source(s->veh) == LAT_HYDRO)
+    if (vehicle_lat_source(s->veh) == AXIS_HYDRO)
         for (int i = 0; i < P_COUNT; i++)
             if (strcmp(param_table[i].section, "hydrodynamic") == 0 && (param_table[i].flags & PF_DERIV))
                 ids[n++] = i;

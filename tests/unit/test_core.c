@@ -119,7 +119,7 @@ START_TEST(coefficients_to_dimensional)
     /* qbar = 0.5 * 1.225 * 100^2 = 6125; qbar S = 122500 (by hand) */
     struct vehicle *v = coef_vehicle();
     struct lat_derivs d;
-    ck_assert_int_eq(vehicle_lat_source(v), LAT_COEFFICIENTS);
+    ck_assert_int_eq(vehicle_lat_source(v), AXIS_COEFFICIENTS);
     ck_assert_int_eq(vehicle_lat_raw(v, &d, NULL), 0);
     assert_near(d.Yb, -14.7, 1e-12);
     assert_near(d.Yp, 0, 0);

@@ -28,7 +28,7 @@ START_TEST(parse_good)
     assert_near(v->val[P_V], 100, 0);
     assert_near(v->val[P_NBETA], 2, 0);
     ck_assert_int_eq(v->line[P_NR], 9);
-    ck_assert_int_eq(vehicle_lat_source(v), LAT_DERIVATIVES);
+    ck_assert_int_eq(vehicle_lat_source(v), AXIS_DERIVATIVES);
     vehicle_free(v);
 }
 END_TEST

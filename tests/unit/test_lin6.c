@@ -122,7 +122,7 @@ START_TEST(lin6_roots_are_analytic_plus_integrators)
             char rel[512];
             snprintf(rel, sizeof rel, "%s/%s", dirs[d], de->d_name);
             struct vehicle *v = load_only(srcpath(rel));
-            if (v->tabs || vehicle_lon_source(v) != LAT_COEFFICIENTS) {
+            if (v->tabs || vehicle_lon_source(v) != AXIS_COEFFICIENTS) {
                 vehicle_free(v);
                 continue;
             }
