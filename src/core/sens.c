@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (M_PI / 180.0)
+#define DEG2RAD (M_PI / 180.0) /* degrees to radians */
 
 /* A value and its derivative with respect to the parameter of the tangent (forward-mode
  * differentiation written out, so that dA/dp is exact, not a difference). */
@@ -21,43 +21,44 @@ struct tan {
     double x, d;
 };
 
-static struct tan T(double x, double d)
+/* The tangent of value x and derivative d. */
+static struct tan tval(double x, double d)
 {
     return (struct tan){x, d};
 }
 static struct tan tmul(struct tan a, struct tan b)
 {
-    return T(a.x * b.x, a.d * b.x + a.x * b.d);
+    return tval(a.x * b.x, a.d * b.x + a.x * b.d);
 }
 static struct tan tdiv(struct tan a, struct tan b)
 {
-    return T(a.x / b.x, (a.d * b.x - a.x * b.d) / (b.x * b.x));
+    return tval(a.x / b.x, (a.d * b.x - a.x * b.d) / (b.x * b.x));
 }
 static struct tan tadd(struct tan a, struct tan b)
 {
-    return T(a.x + b.x, a.d + b.d);
+    return tval(a.x + b.x, a.d + b.d);
 }
 static struct tan tsub(struct tan a, struct tan b)
 {
-    return T(a.x - b.x, a.d - b.d);
+    return tval(a.x - b.x, a.d - b.d);
 }
 static struct tan tscale(double k, struct tan a)
 {
-    return T(k * a.x, k * a.d);
+    return tval(k * a.x, k * a.d);
 }
 
 /* Parameter q of v as a tangent with respect to parameter id. */
-static struct tan P(const struct vehicle *v, enum param_id q, enum param_id id)
+static struct tan tparam(const struct vehicle *v, enum param_id q, enum param_id id)
 {
-    return T(vehicle_get(v, q), q == id ? 1.0 : 0.0);
+    return tval(vehicle_get(v, q), q == id ? 1.0 : 0.0);
 }
 
 /* The mass (m, or W/g as vehicle_mass takes it) as a tangent. */
 static struct tan tmass(const struct vehicle *v, enum param_id id)
 {
     if (v->isset[P_MASS])
-        return P(v, P_MASS, id);
-    return tdiv(P(v, P_WEIGHT, id), P(v, P_G, id));
+        return tparam(v, P_MASS, id);
+    return tdiv(tparam(v, P_WEIGHT, id), tparam(v, P_G, id));
 }
 
 /* Stability-axis inertias as tangents (vehicle_inertia_stab: body -> stability axes at
@@ -67,13 +68,13 @@ static int tinertia(const struct vehicle *v, enum param_id id, struct tan *ixx, 
 {
     if (!v->isset[P_IXX] || !v->isset[P_IZZ])
         return -1;
-    struct tan ix = P(v, P_IXX, id), iz = P(v, P_IZZ, id), ixzb = P(v, P_IXZ, id);
+    struct tan ix = tparam(v, P_IXX, id), iz = tparam(v, P_IZZ, id), ixzb = tparam(v, P_IXZ, id);
     if (vehicle_get(v, P_AXES) == VA_BODY) {
-        double a = vehicle_get(v, P_ALPHA0) * DEG, da = id == P_ALPHA0 ? DEG : 0;
-        struct tan c2 = T(cos(a) * cos(a), -sin(2 * a) * da);
-        struct tan s2q = T(sin(a) * sin(a), sin(2 * a) * da);
-        struct tan sn2 = T(sin(2 * a), 2 * cos(2 * a) * da);
-        struct tan cs2 = T(cos(2 * a), -2 * sin(2 * a) * da);
+        double a = vehicle_get(v, P_ALPHA0) * DEG2RAD, da = id == P_ALPHA0 ? DEG2RAD : 0;
+        struct tan c2 = tval(cos(a) * cos(a), -sin(2 * a) * da);
+        struct tan s2q = tval(sin(a) * sin(a), sin(2 * a) * da);
+        struct tan sn2 = tval(sin(2 * a), 2 * cos(2 * a) * da);
+        struct tan cs2 = tval(cos(2 * a), -2 * sin(2 * a) * da);
         *ixx = tsub(tadd(tmul(ix, c2), tmul(iz, s2q)), tmul(ixzb, sn2));
         *izz = tadd(tadd(tmul(ix, s2q), tmul(iz, c2)), tmul(ixzb, sn2));
         *ixz = tadd(tscale(0.5, tmul(tsub(ix, iz), sn2)), tmul(ixzb, cs2));
@@ -90,9 +91,9 @@ static int tinertia(const struct vehicle *v, enum param_id id, struct tan *ixx, 
 static void lat_matrix(const struct tan *dl, struct tan V, struct tan g, struct tan th,
                        double *a, double *da)
 {
-    struct tan one = T(1, 0), zero = T(0, 0);
-    struct tan c = T(cos(th.x), -sin(th.x) * th.d);
-    struct tan tn = T(tan(th.x), th.d / (cos(th.x) * cos(th.x)));
+    struct tan one = tval(1, 0), zero = tval(0, 0);
+    struct tan c = tval(cos(th.x), -sin(th.x) * th.d);
+    struct tan tn = tval(tan(th.x), th.d / (cos(th.x) * cos(th.x)));
     struct tan F[16] = {dl[8], dl[6], dl[7], zero,
                         tsub(tdiv(dl[2], V), one), tdiv(dl[0], V), tdiv(dl[1], V),
                         tdiv(tmul(g, c), V),
@@ -108,22 +109,22 @@ static void lat_matrix(const struct tan *dl, struct tan V, struct tan g, struct 
  * whose build (and its checks) succeeded. */
 static void lat_tangent(const struct vehicle *v, enum param_id id, double *a, double *da)
 {
-    struct tan V = P(v, P_V, id), g = P(v, P_G, id);
-    struct tan th = T(vehicle_get(v, P_THETA0) * DEG, id == P_THETA0 ? DEG : 0);
+    struct tan V = tparam(v, P_V, id), g = tparam(v, P_G, id);
+    struct tan th = tval(vehicle_get(v, P_THETA0) * DEG2RAD, id == P_THETA0 ? DEG2RAD : 0);
     struct tan d[9];
     static const enum param_id deriv[9] = {P_YBETA, P_YP, P_YR, P_LBETA, P_LP,
                                            P_LR,    P_NBETA, P_NP, P_NR};
     static const enum param_id coef[9] = {P_CYBETA, P_CYP, P_CYR, P_CLBETA, P_CLP,
                                           P_CLR,    P_CNBETA, P_CNP, P_CNR};
-    struct tan ixx = T(NAN, 0), izz = T(NAN, 0), ixz = T(0, 0);
+    struct tan ixx = tval(NAN, 0), izz = tval(NAN, 0), ixz = tval(0, 0);
     int have_i = tinertia(v, id, &ixx, &izz, &ixz) == 0;
     if (vehicle_lat_source(v) == AXIS_DERIVATIVES) {
         for (int k = 0; k < 9; k++)
-            d[k] = P(v, deriv[k], id);
+            d[k] = tparam(v, deriv[k], id);
     } else {
         /* Etkin & Reid Table 4.5 (vehicle_lat_raw): qbar S = rho V^2 S/2; Y per mass, L
          * per Ixx, N per Izz (stability axes); rate coefficients per pb/2V, rb/2V */
-        struct tan rho = P(v, P_RHO, id), S = P(v, P_S, id), b = P(v, P_B, id);
+        struct tan rho = tparam(v, P_RHO, id), S = tparam(v, P_S, id), b = tparam(v, P_B, id);
         struct tan m = tmass(v, id);
         struct tan qS = tscale(0.5, tmul(tmul(rho, tmul(V, V)), S));
         struct tan y0 = tdiv(qS, m), y1 = tdiv(tmul(qS, b), tscale(2, tmul(m, V)));
@@ -132,13 +133,13 @@ static void lat_tangent(const struct vehicle *v, enum param_id id, double *a, do
         struct tan n0 = tdiv(qSb, izz), n1 = tdiv(qSbb, tscale(2, tmul(izz, V)));
         struct tan k[9] = {y0, y1, y1, l0, l1, l1, n0, n1, n1};
         for (int j = 0; j < 9; j++)
-            d[j] = tmul(k[j], P(v, coef[j], id));
+            d[j] = tmul(k[j], tparam(v, coef[j], id));
     }
     /* primed derivatives (Etkin & Reid eq. 4.9,24): G = 1/(1 - Ixz^2/(Ixx Izz)),
      * L' = G (L + Ixz/Ixx N), N' = G (N + Ixz/Izz L); at Ixz = 0 the identity, which the
      * formula gives too, so its tangent holds there as well */
     if (vehicle_get(v, P_PRIMED) != 1 && have_i) {
-        struct tan G = tdiv(T(1, 0), tsub(T(1, 0), tdiv(tmul(ixz, ixz), tmul(ixx, izz))));
+        struct tan G = tdiv(tval(1, 0), tsub(tval(1, 0), tdiv(tmul(ixz, ixz), tmul(ixx, izz))));
         struct tan kx = tdiv(ixz, ixx), kz = tdiv(ixz, izz);
         for (int j = 3; j < 6; j++) {
             struct tan l = d[j], n = d[j + 3];
@@ -153,21 +154,21 @@ static void lat_tangent(const struct vehicle *v, enum param_id id, double *a, do
  * succeeded. */
 static void lon_tangent(const struct vehicle *v, enum param_id id, double *a, double *da)
 {
-    struct tan V = P(v, P_V, id), g = P(v, P_G, id);
-    struct tan th = T(vehicle_get(v, P_THETA0) * DEG, id == P_THETA0 ? DEG : 0);
+    struct tan V = tparam(v, P_V, id), g = tparam(v, P_G, id);
+    struct tan th = tval(vehicle_get(v, P_THETA0) * DEG2RAD, id == P_THETA0 ? DEG2RAD : 0);
     /* Xu Xw Zu Zw Zwd Zq Mu Mw Mwd Mq */
     struct tan d[10];
     if (vehicle_lon_source(v) == AXIS_DERIVATIVES) {
         for (int k = 0; k < 10; k++)
-            d[k] = P(v, vehicle_lon_ids[k], id);
+            d[k] = tparam(v, vehicle_lon_ids[k], id);
     } else {
         /* Nelson Table 4.2 (vehicle_lon_raw): qbar S = rho u0^2 S/2, k = cbar/(2 u0) */
-        struct tan rho = P(v, P_RHO, id), S = P(v, P_S, id), c = P(v, P_CBAR, id);
-        struct tan iyy = P(v, P_IYY, id), m = tmass(v, id);
+        struct tan rho = tparam(v, P_RHO, id), S = tparam(v, P_S, id), c = tparam(v, P_CBAR, id);
+        struct tan iyy = tparam(v, P_IYY, id), m = tmass(v, id);
         struct tan qS = tscale(0.5, tmul(tmul(rho, tmul(V, V)), S));
         struct tan k = tdiv(c, tscale(2, V));
         struct tan f = tdiv(qS, tmul(m, V)), mm = tdiv(tmul(qS, c), tmul(V, iyy));
-#define C(q) P(v, q, id)
+#define C(q) tparam(v, q, id)
         struct tan CL0 = C(P_CL0), CD0 = C(P_CD0);
         d[0] = tscale(-1, tmul(tadd(C(P_CDU), tscale(2, CD0)), f));
         d[1] = tscale(-1, tmul(tsub(C(P_CDALPHA), CL0), f));
@@ -182,16 +183,16 @@ static void lon_tangent(const struct vehicle *v, enum param_id id, double *a, do
 #undef C
     }
     /* Nelson §4.2 (analysis_lon_model): w' row divided by 1 - Zwdot, M~x = Mx + Mwdot w'x */
-    struct tan kk = tdiv(T(1, 0), tsub(T(1, 0), d[4]));
-    struct tan c = T(cos(th.x), -sin(th.x) * th.d), s = T(sin(th.x), cos(th.x) * th.d);
+    struct tan kk = tdiv(tval(1, 0), tsub(tval(1, 0), d[4]));
+    struct tan c = tval(cos(th.x), -sin(th.x) * th.d), s = tval(sin(th.x), cos(th.x) * th.d);
     struct tan w[4] = {tmul(d[2], kk), tmul(d[3], kk), tmul(tadd(d[5], V), kk),
                        tmul(tscale(-1, tmul(g, s)), kk)};
-    struct tan mr[4] = {d[6], d[7], d[9], T(0, 0)};
+    struct tan mr[4] = {d[6], d[7], d[9], tval(0, 0)};
     for (int j = 0; j < 4; j++)
         mr[j] = tadd(mr[j], tmul(d[8], w[j]));
-    struct tan zero = T(0, 0);
+    struct tan zero = tval(0, 0);
     struct tan A[16] = {d[0], d[1], zero, tscale(-1, tmul(g, c)), w[0], w[1], w[2], w[3],
-                        mr[0], mr[1], mr[2], mr[3], zero, zero, T(1, 0), zero};
+                        mr[0], mr[1], mr[2], mr[3], zero, zero, tval(1, 0), zero};
     for (int k = 0; k < 16; k++) {
         a[k] = A[k].x;
         da[k] = A[k].d;
