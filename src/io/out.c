@@ -1,10 +1,9 @@
-/* out.c - output sinks and text tables, text escaped for a terminal; no knowledge of
+/* out.c - output sinks, text escaped for a terminal, numbers as text; no knowledge of
  * commands or vehicles. */
 #include "config.h"
 
 #include "io/out.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -215,116 +214,4 @@ char *out_num(char *buf, size_t len, double x, int sig)
     if (strcmp(buf, "-0") == 0)
         snprintf(buf, len, "0");
     return buf;
-}
-
-void table_init(struct table *t, int ncol, const char *const *head)
-{
-    memset(t, 0, sizeof *t);
-    t->ncol = ncol > TABLE_MAX_COLS ? TABLE_MAX_COLS : ncol;
-    for (int i = 0; i < t->ncol; i++)
-        t->head[i] = head[i];
-    t->indent = 2;
-}
-
-void table_cell(struct table *t, const char *fmt, ...)
-{
-    if (t->ncell >= t->cap) {
-        int cap = t->cap ? t->cap * 2 : 32;
-        char **c = realloc(t->cells, sizeof *c * (size_t)cap);
-        if (!c) {
-            t->oom = 1; /* no cell dropped silently: the columns would shift */
-            return;
-        }
-        t->cells = c;
-        t->cap = cap;
-    }
-    char buf[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    char *s = strdup(buf);
-    if (!s) {
-        t->oom = 1;
-        return;
-    }
-    t->cells[t->ncell++] = s;
-    t->nrow = t->ncell / t->ncol;
-}
-
-/* Whether a cell reads as a number (right-aligned). */
-static int numeric(const char *s)
-{
-    if (strcmp(s, "-") == 0)
-        return 1;
-    char *end;
-    strtod(s, &end);
-    return end != s && (*end == 0 || isspace((unsigned char)*end) || *end == 'j');
-}
-
-/* Display width of a UTF-8 string (code points). */
-static int width(const char *s)
-{
-    int w = 0;
-    for (; *s; s++)
-        if (((unsigned char)*s & 0xC0) != 0x80)
-            w++;
-    return w;
-}
-
-int table_render(struct table *t, struct out *o)
-{
-    if (t->oom) {
-        static const char msg[] = "out of memory: the table could not be built\n";
-        out_write(o, OUT_STDERR, msg, sizeof msg - 1);
-        table_free(t);
-        return -1;
-    }
-    int w[TABLE_MAX_COLS] = {0};
-    for (int j = 0; j < t->ncol; j++)
-        w[j] = width(t->head[j]);
-    for (int i = 0; i < t->ncell; i++) {
-        int j = i % t->ncol, cw = width(t->cells[i]);
-        if (cw > w[j])
-            w[j] = cw;
-    }
-    int nrows = (t->ncell + t->ncol - 1) / t->ncol;
-    for (int r = -1; r < nrows; r++) {
-        char line[2048];
-        size_t pos = 0;
-        int last = t->ncol - 1;
-        pos += (size_t)snprintf(line, sizeof line, "%*s", t->indent, "");
-        for (int j = 0; j < t->ncol && pos < sizeof line - 1; j++) {
-            const char *c =
-                r < 0 ? t->head[j] : (r * t->ncol + j < t->ncell ? t->cells[r * t->ncol + j] : "");
-            int pad = w[j] - width(c);
-            int right = r >= 0 && numeric(c);
-            if (r < 0 && t->ncell > j && numeric(t->cells[j]))
-                right = 1;
-            const char *sep = j < last ? "  " : "";
-            if (right)
-                pos += (size_t)snprintf(line + pos, sizeof line - pos, "%*s%s%s", pad, "", c, sep);
-            else if (j < last)
-                pos += (size_t)snprintf(line + pos, sizeof line - pos, "%s%*s%s", c, pad, "", sep);
-            else
-                pos += (size_t)snprintf(line + pos, sizeof line - pos, "%s", c);
-        }
-        if (pos >= sizeof line)
-            pos = sizeof line - 1;
-        while (pos > 0 && line[pos - 1] == ' ')
-            pos--;
-        line[pos++] = '\n';
-        out_write(o, OUT_STDOUT, line, pos);
-    }
-    table_free(t);
-    return 0;
-}
-
-void table_free(struct table *t)
-{
-    for (int i = 0; i < t->ncell; i++)
-        free(t->cells[i]);
-    free(t->cells);
-    t->cells = NULL;
-    t->ncell = t->cap = t->nrow = t->oom = 0;
 }

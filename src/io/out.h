@@ -1,4 +1,4 @@
-/* out.h - the output sink commands write to, and text helpers (aligned tables, numbers).
+/* out.h - the output sink commands write to, and a number helper.
  * The front end supplies where bytes go: stdio, a memory buffer for tests, a TUI panel. */
 #ifndef SPLANE_IO_OUT_H
 #define SPLANE_IO_OUT_H
@@ -53,25 +53,5 @@ char *out_escape(const char *s, size_t n, size_t *len);
 
 /* x with sig significant digits into buf ("-" for NAN, no "-0"); returns buf. */
 char *out_num(char *buf, size_t len, double x, int sig);
-
-/* A text table: add cells row by row, then render aligned (numbers right-aligned). */
-#define TABLE_MAX_COLS 12
-struct table {
-    int ncol;                       /* columns */
-    const char *head[TABLE_MAX_COLS]; /* headers (static strings) */
-    int nrow;                       /* full rows so far */
-    int ncell;                      /* cells added */
-    int cap;                        /* capacity of cells */
-    char **cells;                   /* ncell allocated strings */
-    int indent;                     /* spaces before each line */
-    int oom;                        /* a cell could not be added (out of memory) */
-};
-void table_init(struct table *t, int ncol, const char *const *head);
-/* Appends one cell (printf format); rows fill left to right. */
-void table_cell(struct table *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* Renders to o and frees the cells. Returns 0, or -1 when a cell could not be added (out
- * of memory): then no table, "out of memory" on the sink's stderr. */
-int table_render(struct table *t, struct out *o);
-void table_free(struct table *t);
 
 #endif

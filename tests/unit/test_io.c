@@ -1,5 +1,5 @@
 /* test_io.c - src/io: vehicle files (every error case with its line and message, aliases,
- * statespace sections, all-or-nothing loading), the text table/number helpers, and text
+ * statespace sections, all-or-nothing loading), the number helper, and text
  * escaped for a terminal (each boundary of what is escaped; JSON on stdout kept exact). */
 #include "io/out.h"
 #include "io/vehfile.h"
@@ -151,27 +151,12 @@ START_TEST(load_missing_file)
 }
 END_TEST
 
-START_TEST(numbers_and_tables)
+START_TEST(numbers)
 {
     char b[32];
     ck_assert_str_eq(out_num(b, sizeof b, NAN, 4), "-");
     ck_assert_str_eq(out_num(b, sizeof b, -0.0, 4), "0");
     ck_assert_str_eq(out_num(b, sizeof b, -0.11597, 3), "-0.116");
-    struct out o;
-    struct out_buffer buf;
-    out_init_buffer(&o, &buf, 0);
-    static const char *const head[] = {"name", "value"};
-    struct table t;
-    table_init(&t, 2, head);
-    table_cell(&t, "Nr");
-    table_cell(&t, "-0.1");
-    table_cell(&t, "Nbeta");
-    table_cell(&t, "12.5");
-    table_render(&t, &o);
-    ck_assert_str_eq(buf.data, "  name   value\n"
-                               "  Nr      -0.1\n"
-                               "  Nbeta   12.5\n");
-    out_buffer_free(&buf);
 }
 END_TEST
 
@@ -243,7 +228,7 @@ int main(void)
     tcase_add_loop_test(tc, parse_bad, 0, (int)(sizeof BAD / sizeof BAD[0]));
     tcase_add_test(tc, parse_long_line);
     tcase_add_test(tc, load_missing_file);
-    tcase_add_test(tc, numbers_and_tables);
+    tcase_add_test(tc, numbers);
     tcase_add_test(tc, escape_boundaries);
     tcase_add_test(tc, escape_sinks);
     suite_add_tcase(s, tc);
