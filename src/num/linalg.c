@@ -24,18 +24,6 @@ int num_fail(char **err, int status, const char *fmt, ...)
     return status;
 }
 
-const char *num_strerror(int status)
-{
-    switch (status) {
-    case NUM_OK: return "ok";
-    case NUM_EINVAL: return "invalid argument";
-    case NUM_ENOMEM: return "out of memory";
-    case NUM_ESINGULAR: return "matrix is singular";
-    case NUM_ENOCONV: return "eigenvalue iteration did not converge";
-    }
-    return "unknown error";
-}
-
 /* LAPACK's error handler, replacing the library's own (LAPACK Users' Guide, "Error handling
  * and the diagnostic routine XERBLA": applications may supply their own). The reference
  * one writes to the terminal from inside the engine (and may STOP the program); this one

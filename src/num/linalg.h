@@ -52,9 +52,6 @@ int num_solve(const double *a, int n, const double *b, int nrhs, double *x, char
  * printf-formatted message and returns status. */
 int num_fail(char **err, int status, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
-/* A short fixed text for a status code. */
-const char *num_strerror(int status);
-
 /* The Fortran argument number that LAPACK last reported illegal through XERBLA (0: none
  * since the last call), and in *routine (when not NULL) the routine's name, e.g. "DGEEV".
  * Reading it clears it. */

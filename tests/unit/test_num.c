@@ -1,6 +1,6 @@
 /* test_num.c - src/num: eigenvalues against analytic 2x2 cases and, for random matrices,
  * against an independent method (Faddeev-LeVerrier characteristic polynomial and
- * residuals); linear solves; polynomial roots; error codes. */
+ * residuals); linear solves; polynomials from their roots; error codes. */
 #include "num/expm.h"
 #include "num/linalg.h"
 #include "num/poly.h"
@@ -150,7 +150,6 @@ START_TEST(eig_rejects_bad_input)
     err = NULL;
     ck_assert_int_eq(num_eig_solve(a, 0, 0, &e, &err), NUM_EINVAL);
     free(err);
-    ck_assert_str_eq(num_strerror(NUM_ESINGULAR), "matrix is singular");
 }
 END_TEST
 
@@ -187,6 +186,31 @@ START_TEST(solve_known_and_singular)
 }
 END_TEST
 
+/* Roots of c[0] s^n + ... + c[n] (c[0] != 0) as the eigenvalues of the companion matrix
+ * (first row -c[1..n]/c[0], ones on the subdiagonal): the check of poly_from_roots. */
+static void poly_roots(const double *c, int n, double complex *roots)
+{
+    double comp[16] = {0};
+    ck_assert(n >= 1 && n <= 4 && c[0] != 0);
+    for (int j = 0; j < n; j++)
+        comp[j] = -c[j + 1] / c[0];
+    for (int i = 1; i < n; i++)
+        comp[i * n + i - 1] = 1.0;
+    struct num_eig e;
+    ck_assert_int_eq(num_eig_solve(comp, n, 0, &e, NULL), NUM_OK);
+    memcpy(roots, e.lambda, sizeof(double complex) * (size_t)n);
+    num_eig_free(&e);
+}
+
+/* Value of the polynomial c at s (Horner). */
+static double complex poly_eval(const double *c, int n, double complex s)
+{
+    double complex v = c[0];
+    for (int i = 1; i <= n; i++)
+        v = v * s + c[i];
+    return v;
+}
+
 START_TEST(poly_roots_round_trip)
 {
     double complex r[4] = {-1, -2, CMPLX(-0.5, 2), CMPLX(-0.5, -2)}, got[4];
@@ -194,16 +218,12 @@ START_TEST(poly_roots_round_trip)
     poly_from_roots(r, 4, c);
     assert_near(c[0], 1, 0);
     assert_near(c[1], 4, 1e-14); /* -sum of roots */
-    ck_assert_int_eq(poly_roots(c, 4, got, NULL), NUM_OK);
+    poly_roots(c, 4, got);
     qsort(got, 4, sizeof got[0], cmpc);
     qsort(r, 4, sizeof r[0], cmpc);
     for (int i = 0; i < 4; i++)
         ck_assert(cabs(got[i] - r[i]) < 1e-12);
     assert_near(creal(poly_eval(c, 4, -1)), 0, 1e-12);
-    double z[2] = {0, 1};
-    char *err = NULL;
-    ck_assert_int_eq(poly_roots(z, 1, got, &err), NUM_EINVAL);
-    free(err);
 }
 END_TEST
 
