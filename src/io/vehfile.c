@@ -951,14 +951,3 @@ int vehfile_load_ident(const char *path, struct vehicle **out, char **text,
         free(buf);
     return rc;
 }
-
-int vehfile_load_text(const char *path, struct vehicle **out, char **text,
-                      struct vehfile_error *e)
-{
-    return vehfile_load_ident(path, out, text, NULL, e);
-}
-
-int vehfile_load(const char *path, struct vehicle **out, struct vehfile_error *e)
-{
-    return vehfile_load_text(path, out, NULL, e);
-}

@@ -16,17 +16,8 @@ struct vehfile_error {
 
 void vehfile_error_clear(struct vehfile_error *e);
 
-/* Loads the vehicle file at path. On success returns 0 and a new vehicle in *out (caller
- * frees); on failure returns -1, fills *e (caller clears) and allocates nothing else. */
-int vehfile_load(const char *path, struct vehicle **out, struct vehfile_error *e);
-
 #define VEHFILE_MAX_BYTES (16 * 1024 * 1024)
 #define VEHFILE_MAX_LINE 4000 /* longest line, characters without "\n" or "\r\n" */
-
-/* As vehfile_load, and on success also the file's text in *text (allocated, caller frees)
- * when text is not NULL: 'save' keeps the original layout. */
-int vehfile_load_text(const char *path, struct vehicle **out, char **text,
-                      struct vehfile_error *e);
 
 /* What is known of a vehicle file as it was loaded or saved, to tell later whether another
  * program changed it: the content hash decides, size and time describe the change. */
@@ -43,8 +34,11 @@ struct vehfile_ident {
  * prime 1099511628211). */
 uint64_t vehfile_hash(const char *p, size_t n);
 
-/* As vehfile_load_text, and on success also the identity of the bytes read in *id (from
- * the descriptor they were read from). */
+/* Loads the vehicle file at path. On success returns 0 and a new vehicle in *out (caller
+ * frees), the file's text in *text (allocated, caller frees) when text is not NULL ('save'
+ * keeps the original layout), and the identity of the bytes read in *id (from the
+ * descriptor they were read from) when id is not NULL; on failure returns -1, fills *e
+ * (caller clears) and allocates nothing else. */
 int vehfile_load_ident(const char *path, struct vehicle **out, char **text,
                        struct vehfile_ident *id, struct vehfile_error *e);
 
@@ -52,7 +46,8 @@ int vehfile_load_ident(const char *path, struct vehicle **out, char **text,
  * or an errno value (ENOENT when it is gone, EFBIG when too large). */
 int vehfile_ident_of(const char *path, struct vehfile_ident *id);
 
-/* The same for text already in memory; name is used in messages and as the path. */
+/* As vehfile_load_ident, for text already in memory; name is used in messages and as the
+ * path. */
 int vehfile_parse(const char *text, const char *name, struct vehicle **out,
                   struct vehfile_error *e);
 

@@ -36,7 +36,8 @@ int main(int argc, char **argv)
     struct vehfile_error e = {0};
     char *err = NULL;
     struct rigid_model rm;
-    if (!vehfile_load(file, &v, &e) && getenv("XCG")) /* another c.g. (tabulated model) */
+    /* XCG: another c.g. (tabulated model) */
+    if (!vehfile_load_ident(file, &v, NULL, NULL, &e) && getenv("XCG"))
         vehicle_set(v, P_XCG, atof(getenv("XCG")));
     if (!v || rigid_from_vehicle(v, &rm, &err)) {
         fprintf(stderr, "bench_nonlin: %s\n", err ? err : e.msg);

@@ -35,7 +35,7 @@ static inline struct vehicle *bench_vehicle(const char *file)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    if (vehfile_load(file, &v, &e)) {
+    if (vehfile_load_ident(file, &v, NULL, NULL, &e)) {
         fprintf(stderr, "%s: %s\n", e.where, e.msg);
         exit(1);
     }

@@ -223,7 +223,8 @@ START_TEST(prime_twins_time_unit)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("vehicles/ncsl-287-76.veh"), &v, &e) == 0, "%s", e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath("vehicles/ncsl-287-76.veh"), &v, NULL, NULL, &e) == 0,
+                  "%s", e.msg);
     static struct analysis an;
     ck_assert_int_eq(analysis_build(v, &an, NULL), 0);
     ck_assert_str_eq(analysis_time_unit(&an, analysis_find(&an, "lon")), "s");
@@ -248,8 +249,8 @@ START_TEST(tables_hold_every_model)
     ck_assert_int_ge(ANALYSIS_MAX_MODELS, 2 + 4 + VEH_MAX_SS + 8 + 4);
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("tests/data/many-models.veh"), &v, &e) == 0, "%s",
-                  e.msg);
+    ck_assert_msg(!vehfile_load_ident(srcpath("tests/data/many-models.veh"), &v, NULL, NULL, &e),
+                  "%s", e.msg);
     ck_assert_int_eq(v->nss, VEH_MAX_SS);
     static struct analysis an;
     char *err = NULL;
@@ -398,8 +399,8 @@ START_TEST(parent_links_and_entries)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("tests/data/many-models.veh"), &v, &e) == 0, "%s",
-                  e.msg);
+    ck_assert_msg(!vehfile_load_ident(srcpath("tests/data/many-models.veh"), &v, NULL, NULL, &e),
+                  "%s", e.msg);
     static struct analysis an;
     static struct comparison cmp;
     ck_assert_int_eq(analysis_build(v, &an, NULL), 0);

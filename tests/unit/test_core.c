@@ -216,7 +216,8 @@ static void check_bizjet(const char *file)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath(file), &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath(file), &v, NULL, NULL, &e) == 0, "%s: %s", e.where,
+                  e.msg);
     static struct analysis an;
     ck_assert_int_eq(analysis_build(v, &an, NULL), 0);
     const struct modes *lat = &an.modes[analysis_find(&an, "lat")];
@@ -443,7 +444,8 @@ static struct vehicle *load_ss(struct analysis *an)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("vehicles/bizjet-ss.veh"), &v, &e) == 0, "%s", e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath("vehicles/bizjet-ss.veh"), &v, NULL, NULL, &e) == 0,
+                  "%s", e.msg);
     ck_assert_int_eq(analysis_build(v, an, NULL), 0);
     return v;
 }

@@ -115,8 +115,8 @@ static struct vehicle *load_f16(void)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("vehicles/f16.veh"), &v, &e) == 0, "%s: %s", e.where,
-                  e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath("vehicles/f16.veh"), &v, NULL, NULL, &e) == 0,
+                  "%s: %s", e.where, e.msg);
     vehfile_error_clear(&e);
     return v;
 }

@@ -13,7 +13,7 @@ static void load(const char *rel, struct analysis *an)
 {
     struct vehicle *v;
     struct vehfile_error e;
-    ck_assert_int_eq(vehfile_load(srcpath(rel), &v, &e), 0);
+    ck_assert_int_eq(vehfile_load_ident(srcpath(rel), &v, NULL, NULL, &e), 0);
     char *err = NULL;
     ck_assert_msg(analysis_build(v, an, &err) == 0, "%s", err ? err : "");
     vehicle_free(v);

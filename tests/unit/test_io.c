@@ -144,7 +144,7 @@ START_TEST(load_missing_file)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_int_eq(vehfile_load("/nonexistent/x.veh", &v, &e), -1);
+    ck_assert_int_eq(vehfile_load_ident("/nonexistent/x.veh", &v, NULL, NULL, &e), -1);
     ck_assert_str_eq(e.where, "/nonexistent/x.veh");
     ck_assert(strstr(e.msg, "cannot open") != NULL);
     vehfile_error_clear(&e);

@@ -93,7 +93,7 @@ static struct vehicle *load_only(const char *path)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(path, &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(path, &v, NULL, NULL, &e) == 0, "%s: %s", e.where, e.msg);
     vehfile_error_clear(&e);
     return v;
 }

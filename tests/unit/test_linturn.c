@@ -27,7 +27,8 @@ static struct vehicle *load_only(const char *rel)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath(rel), &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath(rel), &v, NULL, NULL, &e) == 0, "%s: %s", e.where,
+                  e.msg);
     vehfile_error_clear(&e);
     return v;
 }

@@ -15,7 +15,7 @@ static int bizjet(struct analysis *an)
 {
     struct vehicle *v;
     struct vehfile_error e;
-    ck_assert_int_eq(vehfile_load(srcpath("vehicles/bizjet.veh"), &v, &e), 0);
+    ck_assert_int_eq(vehfile_load_ident(srcpath("vehicles/bizjet.veh"), &v, NULL, NULL, &e), 0);
     char *err = NULL;
     ck_assert_msg(analysis_build(v, an, &err) == 0, "%s", err ? err : "");
     vehicle_free(v);
@@ -158,7 +158,8 @@ START_TEST(phase_in_half_open_interval)
 {
     struct vehicle *v;
     struct vehfile_error e;
-    ck_assert_int_eq(vehfile_load(srcpath("vehicles/ncsl-287-76.veh"), &v, &e), 0);
+    ck_assert_int_eq(vehfile_load_ident(srcpath("vehicles/ncsl-287-76.veh"), &v, NULL, NULL, &e),
+                     0);
     static struct analysis an;
     char *err = NULL;
     ck_assert_msg(analysis_build(v, &an, &err) == 0, "%s", err ? err : "");
@@ -207,7 +208,7 @@ START_TEST(default_reference_moves_for_a_defective_root)
 {
     struct vehicle *v;
     struct vehfile_error e;
-    ck_assert_int_eq(vehfile_load(srcpath("tests/data/jordan.veh"), &v, &e), 0);
+    ck_assert_int_eq(vehfile_load_ident(srcpath("tests/data/jordan.veh"), &v, NULL, NULL, &e), 0);
     static struct analysis an;
     char *err = NULL;
     ck_assert_msg(analysis_build(v, &an, &err) == 0, "%s", err ? err : "");

@@ -17,7 +17,7 @@ static struct vehicle *load(const char *rel)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath(rel), &v, &e) == 0, "%s: %s", rel, e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath(rel), &v, NULL, NULL, &e) == 0, "%s: %s", rel, e.msg);
     return v;
 }
 

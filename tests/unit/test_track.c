@@ -499,7 +499,7 @@ START_TEST(track_modes_moves_modes_whole)
      * points the pair still moves as one */
     struct vehicle *v = NULL;
     struct vehfile_error fe = {0};
-    ck_assert_int_eq(vehfile_load(srcpath("vehicles/bizjet.veh"), &v, &fe), 0);
+    ck_assert_int_eq(vehfile_load_ident(srcpath("vehicles/bizjet.veh"), &v, NULL, NULL, &fe), 0);
     static struct analysis a, b;
     ck_assert_int_eq(analysis_build(v, &a, NULL), 0);
     double nr[] = {-5, -3, 0.5, -0.1079};

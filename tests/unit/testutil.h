@@ -53,7 +53,8 @@ static inline struct vehicle *load_veh(const char *rel, struct analysis *an)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath(rel), &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath(rel), &v, NULL, NULL, &e) == 0, "%s: %s", e.where,
+                  e.msg);
     ck_assert_int_eq(analysis_build(v, an, NULL), 0);
     return v;
 }
