@@ -90,168 +90,209 @@ struct action {
     const char *arg;
 };
 
-int main(int argc, char **argv)
+/* What the command line asks for. */
+struct options {
+    struct action *acts; /* the -c and -f options in order (allocated, argc + 1) */
+    int nacts;           /* how many */
+    int json, keep, tui; /* --json, -k, --tui */
+    const char *outdir;  /* -o DIR, or NULL */
+    long width;          /* --width: columns of text results, 0: the default */
+};
+
+/* Reads the options of argv into op (op->acts allocated even on failure: the caller frees
+ * it). Returns -1 to go on, or the exit status to end with: 0 after --version or --help, 1
+ * out of memory, 2 a usage error (said on stderr). optind is left at the first operand. */
+static int parse_options(int argc, char **argv, struct options *op)
 {
     struct option opts[CLI_FLAGS_MAX + 1];
     char shorts[2 * CLI_FLAGS_MAX + 2];
     getopt_tables(opts, shorts);
-    struct action *acts = calloc((size_t)argc + 1, sizeof *acts);
-    if (!acts) {
+    *op = (struct options){0};
+    op->acts = calloc((size_t)argc + 1, sizeof *op->acts);
+    if (!op->acts) {
         fputs("splane: out of memory\n", stderr);
         return 1;
     }
-    int nacts = 0, json = 0, keep = 0, tui = 0, ch;
-    const char *outdir = NULL;
-    long width = 0; /* --width: columns of text results, 0: the default */
+    int ch;
     opterr = 0;
     while ((ch = getopt_long(argc, argv, shorts, opts, NULL)) != -1) {
         switch (ch) {
         case 'c':
         case 'f':
-            acts[nacts].is_file = ch == 'f';
-            acts[nacts++].arg = optarg;
+            op->acts[op->nacts].is_file = ch == 'f';
+            op->acts[op->nacts++].arg = optarg;
             break;
-        case 'o': outdir = optarg; break;
-        case CLI_JSON: json = 1; break;
-        case CLI_TUI: tui = 1; break;
+        case 'o': op->outdir = optarg; break;
+        case CLI_JSON: op->json = 1; break;
+        case CLI_TUI: op->tui = 1; break;
         case CLI_WIDTH: {
             char *end;
-            width = strtol(optarg, &end, 10);
-            if (end == optarg || *end || width < 40 || width > 1000) {
+            op->width = strtol(optarg, &end, 10);
+            if (end == optarg || *end || op->width < 40 || op->width > 1000) {
                 fprintf(stderr, "splane: --width '%s' is not a number of columns from 40 to "
                                 "1000\n", optarg);
-                free(acts);
                 return 2;
             }
             break;
         }
-        case 'k': keep = 1; break;
+        case 'k': op->keep = 1; break;
         case CLI_VERSION:
             printf("splane %s\nLicense GPL-3.0-or-later: GNU GPL version 3 or later "
                    "<https://gnu.org/licenses/gpl.html> (the file LICENSE).\nThis is free "
                    "software: you are free to change and redistribute it.\nThere is NO "
                    "WARRANTY, to the extent permitted by law.\n", PACKAGE_VERSION);
-            free(acts);
             return 0;
         case 'h':
             usage(stdout);
-            free(acts);
             return 0;
         case ':':
             fprintf(stderr, "splane: option '%s' needs an argument\n", argv[optind - 1]);
             fputs("Try 'splane --help'.\n", stderr);
-            free(acts);
             return 2;
         default:
             fprintf(stderr, "splane: unknown option '%s'\n", argv[optind - 1]);
             fputs("Try 'splane --help'.\n", stderr);
-            free(acts);
             return 2;
         }
     }
+    return -1;
+}
+
+/* The checks of options that go together, and the output folder made when missing (as
+ * mkdir -p would). Returns -1 to go on, or 2 (a usage error, said on stderr). */
+static int check_options(int argc, const struct options *op)
+{
     if (argc - optind > 1) {
         fprintf(stderr, "splane: too many arguments (one vehicle file at most)\n"
                         "Try 'splane --help'.\n");
-        free(acts);
         return 2;
     }
-    if (tui && (json || nacts)) {
+    if (op->tui && (op->json || op->nacts)) {
         fprintf(stderr, "splane: --tui does not combine with --json, -c or -f\n");
-        free(acts);
         return 2;
     }
-    if (tui && tui_unavailable()) {
+    if (op->tui && tui_unavailable()) {
         fprintf(stderr, "splane: --tui: %s\n", tui_unavailable());
-        free(acts);
         return 2;
     }
-    if (outdir) {
-        /* made when missing, as mkdir -p would */
+    if (op->outdir) {
         char *err = NULL;
-        if (fs_mkdirs(outdir, &err)) {
+        if (fs_mkdirs(op->outdir, &err)) {
             fprintf(stderr, "splane: --outdir: %s\n", err);
             free(err);
-            free(acts);
             return 2;
         }
     }
-    /* from here on, Ctrl-C, SIGTERM and SIGHUP only set flags that the loops check */
-    ui_signals_init();
-    struct session *s = session_new();
-    if (!s) {
+    return -1;
+}
+
+/* The vehicle named on the command line, loaded as 'load FILE' would. Returns the
+ * command's status; *stop is set when a signal stopped it (Ctrl-C during the load of an
+ * interactive session only cancels the load). */
+static int load_named(struct session *s, const char *path, int interactive, struct out *o,
+                      int *stop)
+{
+    int status;
+    char *line = load_line(path);
+    if (line) {
+        status = cmd_exec_line(s, line, "splane", o);
+        free(line);
+    } else {
         fputs("splane: out of memory\n", stderr);
-        free(acts);
-        return 1;
+        status = 1;
     }
-    if (outdir && !(s->outdir = strdup(outdir))) {
-        fputs("splane: out of memory\n", stderr);
-        session_free(s);
-        free(acts);
-        return 1;
-    }
-    s->keep_going = keep;
-    struct out o;
-    out_init_stdio(&o, json);
-    if (width)
-        o.width = (int)width;
-    int status = 0;
-    int interactive = nacts == 0 && (tui || (isatty(STDIN_FILENO) && !json));
-    int stop = 0; /* a signal stopped the commands */
-    if (optind < argc) {
-        /* the vehicle named on the command line is loaded as 'load FILE' would */
-        char *line = load_line(argv[optind]);
-        if (line) {
-            status = cmd_exec_line(s, line, "splane", &o);
-            free(line);
-        } else {
-            fputs("splane: out of memory\n", stderr);
-            status = 1;
-        }
-        /* Ctrl-C during the load of an interactive session only cancels the load */
-        stop = core_interrupt && (!interactive || ui_end_signal());
-    }
+    *stop = core_interrupt && (!interactive || ui_end_signal());
+    return status;
+}
+
+/* The -c and -f options in order, while status is 0 (or -k), no 'quit' and no signal
+ * stopped them. Returns status merged with theirs; *stop as load_named. */
+static int run_actions(struct session *s, const struct options *op, struct out *o, int status,
+                       int *stop)
+{
     int ncmds = 0, nthc = 0; /* -c options, for their names in messages ("-c#2:3") */
-    for (int i = 0; i < nacts; i++)
-        ncmds += !acts[i].is_file;
-    for (int i = 0; i < nacts && (status == 0 || keep) && !s->quit && !stop; i++) {
+    for (int i = 0; i < op->nacts; i++)
+        ncmds += !op->acts[i].is_file;
+    for (int i = 0; i < op->nacts && (status == 0 || op->keep) && !s->quit && !*stop; i++) {
+        const struct action *a = &op->acts[i];
         int rc;
-        if (acts[i].is_file) {
-            FILE *fp = strcmp(acts[i].arg, "-") == 0 ? stdin : fopen(acts[i].arg, "r");
+        if (a->is_file) {
+            FILE *fp = strcmp(a->arg, "-") == 0 ? stdin : fopen(a->arg, "r");
             if (!fp) {
-                fprintf(stderr, "splane: cannot open script '%s': %m\n", acts[i].arg);
+                fprintf(stderr, "splane: cannot open script '%s': %m\n", a->arg);
                 rc = 1;
             } else {
-                rc = script_run(s, fp, fp == stdin ? "<stdin>" : acts[i].arg, &o);
+                rc = script_run(s, fp, fp == stdin ? "<stdin>" : a->arg, o);
                 if (fp != stdin)
                     fclose(fp);
             }
         } else {
             nthc++;
-            rc = script_run_string(s, acts[i].arg, ncmds > 1 ? nthc : 0, &o);
+            rc = script_run_string(s, a->arg, ncmds > 1 ? nthc : 0, o);
         }
         status = cmd_status_merge(status, rc);
-        stop = core_interrupt != 0;
+        *stop = core_interrupt != 0;
     }
+    return status;
+}
+
+/* After the named vehicle and the -c and -f options: the screen, the prompt, or stdin as a
+ * script when there were none (and nothing failed). Returns the status merged. */
+static int run_front_end(struct session *s, const struct options *op, int interactive,
+                         struct out *o, int status, int stop)
+{
     if (stop) {
         say_stopped();
-        status = cmd_status_merge(status, 1);
-    } else if (tui) {
-        /* a failed load of the named vehicle still opens the screen, with the message */
-        status = tui_run(s, 0);
-    } else if (nacts == 0 && status == 0) {
-        if (interactive) {
-            status = repl_run(s, &o);
-        } else {
-            status = script_run(s, stdin, "<stdin>", &o);
-            if (core_interrupt) {
-                say_stopped();
-                status = cmd_status_merge(status, 1);
-            }
+        return cmd_status_merge(status, 1);
+    }
+    if (op->tui) /* a failed load of the named vehicle still opens it, with the message */
+        return tui_run(s, 0);
+    if (op->nacts == 0 && status == 0) {
+        if (interactive)
+            return repl_run(s, o);
+        status = script_run(s, stdin, "<stdin>", o);
+        if (core_interrupt) {
+            say_stopped();
+            status = cmd_status_merge(status, 1);
         }
     }
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    struct options op;
+    int status = parse_options(argc, argv, &op);
+    if (status < 0)
+        status = check_options(argc, &op);
+    if (status >= 0) {
+        free(op.acts);
+        return status;
+    }
+    /* from here on, Ctrl-C, SIGTERM and SIGHUP only set flags that the loops check */
+    ui_signals_init();
+    struct session *s = session_new();
+    if (!s || (op.outdir && !(s->outdir = strdup(op.outdir)))) {
+        fputs("splane: out of memory\n", stderr);
+        session_free(s);
+        free(op.acts);
+        return 1;
+    }
+    s->keep_going = op.keep;
+    struct out o;
+    out_init_stdio(&o, op.json);
+    if (op.width)
+        o.width = (int)op.width;
+    status = 0;
+    int interactive = op.nacts == 0 && (op.tui || (isatty(STDIN_FILENO) && !op.json));
+    int stop = 0; /* a signal stopped the commands */
+    if (optind < argc)
+        status = load_named(s, argv[optind], interactive, &o, &stop);
+    status = run_actions(s, &op, &o, status, &stop);
+    status = run_front_end(s, &op, interactive, &o, status, stop);
     fflush(stdout);
     session_free(s);
-    free(acts);
+    free(op.acts);
     int sig = ui_end_signal();
     if (sig) {
         /* cleaned up (temporary files, gnuplot, the journal): now die of it */
