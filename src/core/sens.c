@@ -223,7 +223,11 @@ static void add(enum param_id *ids, int *n, enum param_id id)
         ids[(*n)++] = id;
 }
 
-int sens_params(const struct vehicle *v, const char *model, enum param_id *ids, char **err)
+/* The parameters the state matrix of model `model` of v depends on, into ids (at most
+ * SENS_MAX_PARAMS). Models: lat and lon built from [lateral]/[longitudinal] derivatives or
+ * their coefficient sections. Returns the count, or -1 with *err for another model. */
+static int sens_params(const struct vehicle *v, const char *model, enum param_id *ids,
+                       char **err)
 {
     int ax = axis_of(v, model, err), n = 0;
     if (!ax)
@@ -271,8 +275,14 @@ int sens_params(const struct vehicle *v, const char *model, enum param_id *ids, 
     return n;
 }
 
-int sens_dA(const struct vehicle *v, const char *model, enum param_id id, struct model *mo,
-            double *dA, char **err)
+/* The analytic dA/dp of model `model` of v for parameter id (row-major n-by-n into dA,
+ * n <= MODEL_MAX_N), with A itself into *mo: the tangent of the builders, by the chain
+ * rule through the coefficient -> dimensional conversions, the body -> stability axis
+ * rotation of the inertias and the primed-derivative correction (core/vehicle.c) and the
+ * model's matrix (Stengel's lateral F, Nelson's longitudinal A; core/analysis.c, lon.c).
+ * Returns 0, or -1 with *err. */
+static int sens_dA(const struct vehicle *v, const char *model, enum param_id id,
+                   struct model *mo, double *dA, char **err)
 {
     int ax = axis_of(v, model, err);
     if (!ax)

@@ -55,24 +55,11 @@ struct sens_result {
     struct sens_mode mode[MODEL_MAX_N];  /* their sensitivities */
 };
 
-/* The parameters the state matrix of model `model` of v depends on, into ids (at most
- * SENS_MAX_PARAMS). Models: lat and lon built from [lateral]/[longitudinal] derivatives or
- * their coefficient sections. Returns the count, or -1 with *err for another model. */
-int sens_params(const struct vehicle *v, const char *model, enum param_id *ids, char **err);
-
-/* The analytic dA/dp of model `model` of v for parameter id (row-major n-by-n into dA,
- * n <= MODEL_MAX_N), with A itself into *mo: the tangent of the builders, by the chain
- * rule through the coefficient -> dimensional conversions, the body -> stability axis
- * rotation of the inertias and the primed-derivative correction (core/vehicle.c) and the
- * model's matrix (Stengel's lateral F, Nelson's longitudinal A; core/analysis.c, lon.c).
- * Returns 0, or -1 with *err. */
-int sens_dA(const struct vehicle *v, const char *model, enum param_id id, struct model *mo,
-            double *dA, char **err);
-
-/* The sensitivities of every mode of model `model` of v to every parameter sens_params
- * names: d lambda = l^H (dA/dp) r / (l^H r), the first-order perturbation of a simple
- * eigenvalue (Wilkinson, The Algebraic Eigenvalue Problem, 1965, §2.8). Allocates
- * nothing the caller frees. Returns 0, or -1 with *err. */
+/* The sensitivities of every mode of model `model` of v to every parameter its state
+ * matrix depends on (lat and lon built from [lateral]/[longitudinal] derivatives or their
+ * coefficient sections; at most SENS_MAX_PARAMS): d lambda = l^H (dA/dp) r / (l^H r),
+ * the first-order perturbation of a simple eigenvalue (Wilkinson, The Algebraic Eigenvalue
+ * Problem, 1965, §2.8). Allocates nothing the caller frees. Returns 0, or -1 with *err. */
 int sens_model(const struct vehicle *v, const char *model, struct sens_result *out, char **err);
 
 #endif
