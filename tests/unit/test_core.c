@@ -119,7 +119,7 @@ START_TEST(coefficients_to_dimensional)
     /* qbar = 0.5 * 1.225 * 100^2 = 6125; qbar S = 122500 (by hand) */
     struct vehicle *v = coef_vehicle();
     struct lat_derivs d;
-    ck_assert_int_eq(vehicle_lat_source(v), LAT_COEFFICIENTS);
+    ck_assert_int_eq(vehicle_lat_source(v), AXIS_COEFFICIENTS);
     ck_assert_int_eq(vehicle_lat_raw(v, &d, NULL), 0);
     assert_near(d.Yb, -14.7, 1e-12);
     assert_near(d.Yp, 0, 0);
@@ -216,7 +216,8 @@ static void check_bizjet(const char *file)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath(file), &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath(file), &v, NULL, NULL, &e) == 0, "%s: %s", e.where,
+                  e.msg);
     static struct analysis an;
     ck_assert_int_eq(analysis_build(v, &an, NULL), 0);
     const struct modes *lat = &an.modes[analysis_find(&an, "lat")];
@@ -443,7 +444,8 @@ static struct vehicle *load_ss(struct analysis *an)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(srcpath("vehicles/bizjet-ss.veh"), &v, &e) == 0, "%s", e.msg);
+    ck_assert_msg(vehfile_load_ident(srcpath("vehicles/bizjet-ss.veh"), &v, NULL, NULL, &e) == 0,
+                  "%s", e.msg);
     ck_assert_int_eq(analysis_build(v, an, NULL), 0);
     return v;
 }

@@ -93,7 +93,7 @@ static struct vehicle *load_only(const char *path)
 {
     struct vehicle *v = NULL;
     struct vehfile_error e = {0};
-    ck_assert_msg(vehfile_load(path, &v, &e) == 0, "%s: %s", e.where, e.msg);
+    ck_assert_msg(vehfile_load_ident(path, &v, NULL, NULL, &e) == 0, "%s: %s", e.where, e.msg);
     vehfile_error_clear(&e);
     return v;
 }
@@ -122,7 +122,7 @@ START_TEST(lin6_roots_are_analytic_plus_integrators)
             char rel[512];
             snprintf(rel, sizeof rel, "%s/%s", dirs[d], de->d_name);
             struct vehicle *v = load_only(srcpath(rel));
-            if (v->tabs || vehicle_lon_source(v) != LAT_COEFFICIENTS) {
+            if (v->tabs || vehicle_lon_source(v) != AXIS_COEFFICIENTS) {
                 vehicle_free(v);
                 continue;
             }
