@@ -23,6 +23,7 @@ libsplane_a_SOURCES = \
 	src/core/builders.h src/core/lat.c src/core/lon.c src/core/underwater.c src/core/tf.c src/core/tf.h \
 	src/io/vehfile.c src/io/vehfile.h \
 	src/io/numparse.c src/io/numparse.h \
+	src/io/numfmt.c src/io/numfmt.h \
 	src/io/out.c src/io/out.h \
 	src/io/result.c src/io/result.h \
 	src/cmd/session.c src/cmd/session.h \
@@ -80,6 +81,10 @@ check_PROGRAMS += tests/unit/test_numparse
 tests_unit_test_numparse_SOURCES = tests/unit/test_numparse.c tests/unit/testutil.h
 tests_unit_test_numparse_CFLAGS = $(TEST_UNIT_CFLAGS)
 tests_unit_test_numparse_LDADD = $(TEST_UNIT_LDADD)
+check_PROGRAMS += tests/unit/test_numfmt
+tests_unit_test_numfmt_SOURCES = tests/unit/test_numfmt.c tests/unit/testutil.h
+tests_unit_test_numfmt_CFLAGS = $(TEST_UNIT_CFLAGS)
+tests_unit_test_numfmt_LDADD = $(TEST_UNIT_LDADD)
 check_PROGRAMS += tests/unit/test_result
 tests_unit_test_result_SOURCES = tests/unit/test_result.c tests/unit/testutil.h
 tests_unit_test_result_CFLAGS = $(TEST_UNIT_CFLAGS)
@@ -162,6 +167,7 @@ TESTS += tests/unit/test_save
 TESTS += tests/unit/test_track
 TESTS += tests/unit/test_descr
 TESTS += tests/unit/test_numparse
+TESTS += tests/unit/test_numfmt
 else
 TESTS += tests/nocheck.sh
 endif
