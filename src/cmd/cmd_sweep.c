@@ -534,10 +534,13 @@ static struct res *model_table(const struct cmd_ctx *c, const struct sweep_resul
     return rec;
 }
 
-/* The sweep's CSV table: the value, then re, im, zeta, wn of every branch (every point),
- * its rows those of the spool sp (sweep_sink). */
+/* The sweep's CSV table: the value, then re, im, zeta, wn of every branch (every point)
+ * with a complex pair once (res_table_spool_roots: sigma, omega >= 0, zeta, wn in the
+ * first branch's columns, the other's empty; a branch that is the second of a pair
+ * wherever its model exists has no columns: cols), its rows those of the spool sp
+ * (sweep_sink). */
 static struct res *csv_table(const struct cmd_ctx *c, const struct sweep_result *r,
-                             struct res_spool *sp)
+                             struct res_spool *sp, const unsigned char *cols)
 {
     const struct param *p = &param_table[r->param];
     struct res *t = res_table();
@@ -546,8 +549,12 @@ static struct res *csv_table(const struct cmd_ctx *c, const struct sweep_result 
     const char *u = cmdsweep_unit(c, p);
     res_col(t, p->name, NULL, p->name, *u ? u : NULL, RES_C_NUM, 10, 0, 0);
     static const char *const q[] = {"re", "im", "zeta", "wn"};
+    int set[SWEEP_MAX_BRANCHES];
     for (int b = 0; b < r->nbranch; b++) {
         char lab[2 * MODEL_NAME_MAX + MODE_NAME_MAX + 16], key[sizeof lab + 8];
+        set[b] = r->branch[b].model;
+        if (!cols[b])
+            continue;
         branch_label(r, b, lab, sizeof lab);
         for (int j = 0; j < 4; j++) {
             snprintf(key, sizeof key, "%s.%s", lab, q[j]);
@@ -555,9 +562,11 @@ static struct res *csv_table(const struct cmd_ctx *c, const struct sweep_result 
                     j == 0 ? "1/s" : j == 1 || j == 3 ? "rad/s" : NULL, RES_C_NUM, 10, 0, 0);
         }
     }
-    res_table_spool(t, sp);
+    res_table_spool_roots(t, sp, 1, r->nbranch, set, cols);
     return t;
 }
+
+_Static_assert(SWEEP_MAX_BRANCHES <= RES_MAX_ROOTS, "a sweep's branches fit a spool of roots");
 
 /* What a streamed sweep keeps of its points (sweep_stream hands them over one by one):
  * every point's row in the spool (JSON and CSV: the value, then re, im, zeta, wn of each
@@ -579,6 +588,10 @@ struct sweep_sink {
     double re0[SWEEP_MAX_BRANCHES], im0[SWEEP_MAX_BRANCHES]; /* its first root */
     char started[SWEEP_MAX_BRANCHES];      /* 1: re0, im0, mode set */
     char moves[ANALYSIS_MAX_MODELS];       /* 1: a root of the model moved from its first */
+    int set[SWEEP_MAX_BRANCHES];           /* each branch's model */
+    unsigned char cols[SWEEP_MAX_BRANCHES]; /* 1: the CSV has the branch's columns: at a
+                                              * point it is defined and not the second of
+                                              * a pair (res_root_pairs) */
 };
 
 static int sink_point(void *arg, const struct sweep_result *r, const struct sweep_point *pt,
@@ -608,6 +621,13 @@ static int sink_point(void *arg, const struct sweep_result *r, const struct swee
             return err_set(err, "cannot write the sweep's points to a temporary file in '%s': "
                                 "%s",
                            fs_tmpdir(), err_errno(errno));
+        unsigned char later[SWEEP_MAX_BRANCHES];
+        if (i == 0)
+            for (int b = 0; b < nb; b++)
+                k->set[b] = r->branch[b].model;
+        res_root_pairs(row, 1, nb, k->set, later);
+        for (int b = 0; b < nb; b++)
+            k->cols[b] |= !later[b] && !isnan(pt->re[b]);
     }
     groups_point(r, pt->re, pt->im, k->grp);
     for (int b = 0; b < nb; b++) {
@@ -850,7 +870,7 @@ static int sweep_1d(struct cmd_ctx *c, const struct cmdsweep_range *rg, int i)
     res_sbcheck(res, &pm);
     sb_free(&pm);
     if (csv)
-        res_add(res, "series", NULL, RES_F_CSV, csv_table(c, &r, k.sp));
+        res_add(res, "series", NULL, RES_F_CSV, csv_table(c, &r, k.sp, k.cols));
     sweep_free(&r);
     sink_free(&k); /* the result's nodes hold the spool */
     return 0;
@@ -1059,7 +1079,10 @@ const struct cmd_desc cmd_desc_sweep = {
             "null in a gap), \"events\" (kind split|coalesce|rename, model, value, branches,\n"
             "from, to, text), \"gaps\" (model, from, to, points, why, text).\n"
             "'export csv FILE sweep ...' writes every point: the value, then re, im, zeta and\n"
-            "wn of each branch (MODEL.MODE.re ...; empty in a gap). With 'of MODEL MODE QUANTITY' (QUANTITY one\n"
+            "wn of each branch (MODEL.MODE.re ...; empty in a gap), a complex pair once: in\n"
+            "the columns of its first branch, im = omega >= 0, the other's empty (a branch\n"
+            "that is the second of a pair at every point has no columns); each number the\n"
+            "shortest text that reads back as the same double. With 'of MODEL MODE QUANTITY' (QUANTITY one\n"
             "of re im wd wn zeta period tau t_half t_double n_half) it sweeps a grid of two\n"
             "parameters (default " CMD_STR(CMDSWEEP_DEFAULT_GRID_N) " points each): text shows "
             "a part of the matrix, JSON\n"

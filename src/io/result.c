@@ -4,6 +4,7 @@
 
 #include "io/result.h"
 #include "io/fsutil.h"
+#include "io/numfmt.h"
 
 #include <errno.h>
 #include <math.h>
@@ -179,6 +180,8 @@ void res_free(struct res *r)
         free(r->t->rest_key);
         free(r->t->note_label);
         res_spool_unref(r->t->spool);
+        free(r->t->rset);
+        free(r->t->rcols);
         free(r->t);
     }
     free(r->c);
@@ -1311,7 +1314,8 @@ static void chunk_flush(struct chunk *ch, int force)
     ch->sb->s[0] = 0;
 }
 
-static int spool_rows_csv(struct res_spool *s, const int *ord, int ncol, struct chunk *ch);
+static int spool_rows_csv(struct res_spool *s, const struct res_table *t, const int *ord,
+                          struct chunk *ch);
 
 /* res_csv_table into ch. */
 static void csv_table_to(const struct res *tab, struct chunk *ch)
@@ -1336,7 +1340,7 @@ static void csv_table_to(const struct res *tab, struct chunk *ch)
     }
     sb_printf(sb, "\n");
     if (t->spool) {
-        if (spool_rows_csv(t->spool, ord, t->ncol, ch))
+        if (spool_rows_csv(t->spool, t, ord, ch))
             ch->bad = 1;
         free(ord);
         return;
@@ -1614,6 +1618,55 @@ int res_table_spool(struct res *tab, struct res_spool *s)
     return 0;
 }
 
+void res_root_pairs(const double *row, int lead, int nroot, const int *set,
+                    unsigned char *later)
+{
+    unsigned char paired[RES_MAX_ROOTS];
+    memset(later, 0, (size_t)nroot);
+    if (nroot > RES_MAX_ROOTS)
+        return; /* beyond the limit: no pairs */
+    memset(paired, 0, (size_t)nroot);
+    for (int r = 0; r < nroot; r++) {
+        double re = row[lead + 4 * r], im = row[lead + 4 * r + 1];
+        if (paired[r] || im == 0 || isnan(im))
+            continue;
+        for (int q = r + 1; q < nroot; q++)
+            if (!paired[q] && set[q] == set[r] && row[lead + 4 * q] == re &&
+                row[lead + 4 * q + 1] == -im) {
+                paired[r] = paired[q] = later[q] = 1;
+                break;
+            }
+    }
+}
+
+int res_table_spool_roots(struct res *tab, struct res_spool *s, int lead, int nroot,
+                          const int *set, const unsigned char *cols)
+{
+    int ncol = lead;
+    for (int r = 0; r < nroot; r++)
+        ncol += cols[r] ? 4 : 0;
+    if (!tab || !s || tab->kind != RES_TABLE || tab->t->nrow || tab->t->spool || lead < 0 ||
+        nroot < 1 || nroot > RES_MAX_ROOTS || tab->t->ncol != ncol ||
+        s->ncol != lead + 4 * nroot) {
+        if (tab)
+            tab->failed = 1;
+        return -1;
+    }
+    struct res_table *t = tab->t;
+    if (!(t->rset = malloc(sizeof *t->rset * (size_t)nroot)) ||
+        !(t->rcols = malloc((size_t)nroot))) {
+        tab->failed = 1;
+        return -1;
+    }
+    memcpy(t->rset, set, sizeof *t->rset * (size_t)nroot);
+    memcpy(t->rcols, cols, (size_t)nroot);
+    t->rlead = lead;
+    t->nroot = nroot;
+    t->spool = s;
+    s->refs++;
+    return 0;
+}
+
 int res_streams(const struct res *r)
 {
     if (!r)
@@ -1629,28 +1682,73 @@ int res_streams(const struct res *r)
     return 0;
 }
 
-/* The CSV rows of spool s (columns in the order ord) into ch. 0, or -1. */
-static int spool_rows_csv(struct res_spool *s, const int *ord, int ncol, struct chunk *ch)
+/* A spooled number as CSV: the shortest text that reads back as the same double
+ * (io/numfmt.h), empty for NAN; after a comma unless first. Into p; returns the end. */
+static char *spool_num(char *p, double x, int first)
+{
+    if (!first)
+        *p++ = ',';
+    if (isfinite(x))
+        p += numfmt_shortest(p, x);
+    return p;
+}
+
+/* The CSV rows of spool s (columns in the order ord; for a spool of roots, t's lead
+ * columns, then each root with columns once a pair) into ch. 0, or -1. */
+static int spool_rows_csv(struct res_spool *s, const struct res_table *t, const int *ord,
+                          struct chunk *ch)
 {
     if (spool_seal(s))
         return -1;
+    unsigned char later[RES_MAX_ROOTS];
     long nblock = (s->nrow + s->brows - 1) / s->brows;
+    /* a row, and its text at most: every number NUMFMT_MAX and its comma */
+    double *row = malloc(sizeof *row * (size_t)s->ncol);
+    char *line = malloc((size_t)s->ncol * (NUMFMT_MAX + 1) + 2);
+    if (!row || !line) {
+        free(row);
+        free(line);
+        return -1;
+    }
     for (long b = 0; b < nblock && !ch->bad; b++) {
         int nb;
         off_t off = spool_block(s, b, &nb);
         if (spool_read(s, off, s->buf, (size_t)nb * (size_t)s->ncol))
-            return -1;
+            break;
         for (int i = 0; i < nb; i++) {
-            for (int jj = 0; jj < ncol; jj++) {
-                if (jj)
-                    sb_append(ch->sb, ",", 1);
-                csv_num(ch->sb, s->buf[(size_t)ord[jj] * nb + i]);
+            char *p = line;
+            if (!t->nroot) {
+                for (int jj = 0; jj < t->ncol; jj++)
+                    p = spool_num(p, s->buf[(size_t)ord[jj] * nb + i], jj == 0);
+            } else {
+                for (int j = 0; j < s->ncol; j++)
+                    row[j] = s->buf[(size_t)j * nb + i];
+                res_root_pairs(row, t->rlead, t->nroot, t->rset, later);
+                for (int j = 0; j < t->rlead; j++)
+                    p = spool_num(p, row[j], j == 0);
+                for (int r = 0; r < t->nroot; r++) {
+                    if (!t->rcols[r])
+                        continue;
+                    const double *x = row + t->rlead + 4 * r;
+                    if (later[r]) {
+                        memcpy(p, ",,,,", 4); /* the pair is in its first root's columns */
+                        p += 4;
+                        continue;
+                    }
+                    p = spool_num(p, x[0], p == line);
+                    p = spool_num(p, fabs(x[1]), 0);
+                    p = spool_num(p, x[2], 0);
+                    p = spool_num(p, x[3], 0);
+                }
             }
-            sb_append(ch->sb, "\n", 1);
+            *p++ = '\n';
+            sb_append(ch->sb, line, (size_t)(p - line));
             chunk_flush(ch, 0);
         }
     }
-    return ch->bad ? -1 : 0;
+    free(row);
+    free(line);
+    return ch->bad || s->err ? -1 : 0;
 }
 
 /* x as jansson writes a real with JSON_REAL_PRECISION(10) (its dtostr): "%.10g", ".0"

@@ -91,6 +91,10 @@ struct res_table {
     char *head_key;        /* grouped JSON: key of the head object ("full") */
     char *rest_key;        /* grouped JSON: key of the array of the others ("approx") */
     char *note_label;      /* not NULL: text shows rows as "LABEL: c0 (c1)" lines */
+    int rlead;             /* a spool of roots (res_table_spool_roots): plain columns first */
+    int nroot;             /* its roots, 4 spool columns each (0: not one) */
+    int *rset;             /* nroot: the set (a model) of each root */
+    unsigned char *rcols;  /* nroot: 1 where the root has CSV columns */
 };
 
 struct res;
@@ -244,6 +248,23 @@ struct res *res_spool_col(struct res_spool *s, int j);
  * RES_C_NUM); a reference taken. Returns 0, or -1 (tab has rows, or columns that do not
  * match). */
 int res_table_spool(struct res *tab, struct res_spool *s);
+#define RES_MAX_ROOTS 1024 /* roots of a spool of roots at most (a sweep's branches: fewer) */
+/* A spool of roots: rows of lead plain numbers, then nroot roots of 4 numbers each (re,
+ * im, zeta, wn), set[r] the set (a model) root r belongs to. res_root_pairs marks in
+ * later[] (nroot) the roots of such a row that are the second member of a conjugate pair:
+ * each root in turn with im != 0 and not yet paired takes the first later root of its set,
+ * not yet paired, with the same re and im negated. */
+void res_root_pairs(const double *row, int lead, int nroot, const int *set,
+                    unsigned char *later);
+/* Table tab's rows are those of the spool of roots s (as res_table_spool), its CSV
+ * written with each complex pair once: a root its row's res_root_pairs marks later is
+ * written as empty fields, the first of the pair with |im| (sigma, omega >= 0, zeta, wn);
+ * a root with cols[r] == 0 has no columns at all (the caller's choice: one that is the
+ * later of a pair, or undefined, in every row). tab's columns (added before): lead, then 4
+ * for each root with cols. Returns 0, or -1 (tab failed: rows, columns that do not match,
+ * out of memory). */
+int res_table_spool_roots(struct res *tab, struct res_spool *s, int lead, int nroot,
+                          const int *set, const unsigned char *cols);
 /* Whether r holds a spool anywhere (its JSON is then written by res_json_stream). */
 int res_streams(const struct res *r);
 

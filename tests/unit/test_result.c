@@ -1,6 +1,7 @@
 /* test_result.c - src/io/result: one result tree through the text, JSON and CSV sinks
  * (significant figures, alignment, columns left out by priority at a narrow width and kept
  * at a wide one, wrapping, grouped JSON, notes in every sink, CSV quoting and units). */
+#include "io/numfmt.h"
 #include "io/out.h"
 #include "io/result.h"
 #include "testutil.h"
@@ -359,6 +360,101 @@ static void spool_pair(int nrow, struct res **streamed, struct res **tree,
         free(col[j]);
 }
 
+/* The CSV rows text (nrow rows of nc numbers from spool_x): each field the shortest text
+ * that reads back as the number, bit for bit (io/numfmt.h), empty for NAN. */
+static void check_spooled_rows(const char *text, int nrow, int nc)
+{
+    const char *p = text;
+    for (int i = 0; i < nrow; i++)
+        for (int j = 0; j < nc; j++) {
+            double want = spool_x(i, j);
+            size_t n = strcspn(p, ",\n");
+            char buf[64], fmt[NUMFMT_MAX];
+            ck_assert_uint_lt(n, sizeof buf);
+            memcpy(buf, p, n);
+            buf[n] = 0;
+            if (isnan(want)) {
+                ck_assert_str_eq(buf, "");
+            } else {
+                numfmt_shortest(fmt, want);
+                ck_assert_msg(strcmp(buf, fmt) == 0, "row %d col %d: '%s', want '%s'", i, j,
+                              buf, fmt);
+                double got = strtod(buf, NULL);
+                ck_assert(memcmp(&got, &want, sizeof got) == 0);
+            }
+            ck_assert_int_eq(p[n], j == nc - 1 ? '\n' : ',');
+            p += n + 1;
+        }
+    ck_assert_int_eq(*p, 0);
+}
+
+/* A spool of roots (res_table_spool_roots): a pair once, in its first root's columns with
+ * |im|, the other's fields empty; a root without columns left out; pairs only within a
+ * set, only of exact conjugates, each root in one pair (a double pair: two pairs). */
+START_TEST(spool_roots_pair_once)
+{
+    enum { NR = 6, NC = 1 + 4 * NR };
+    /* roots 0..3 of set 0, 4..5 of set 1 */
+    static const int set[NR] = {0, 0, 0, 0, 1, 1};
+    static const double rows[4][NC] = {
+        /* 0 and 1 a pair (1 has im > 0: 0 written with |im|), 2 and 3 real; 4 and 5 a pair */
+        {0.5, -1, -2, 1, 0.4, -1, 2, 1, 0.4, -3, 0, 1, 3, -4, 0, 1, 4,
+         -0.25, 1.5, 0.1, 1.6, -0.25, -1.5, 0.1, 1.6},
+        /* a double pair: 0-1 and 2-3 (the same roots twice); 4 and 5 real, one NAN */
+        {1, -1, 2, 0.4, 2.2, -1, -2, 0.4, 2.2, -1, 2, 0.4, 2.2, -1, -2, 0.4, 2.2,
+         -0.5, 0, 1, 0.5, NAN, NAN, NAN, NAN},
+        /* not conjugates: im equal (1, 3), re different (0, 2): no pair */
+        {1.5, -1, 2, 0.4, 2.2, -1.1, -2, 0.4, 2.2, -1, 2, 0.4, 2.2, -1, 2, 0.4, 2.2,
+         -0.5, 0, 1, 0.5, -0.25, 0, 1, 0.25},
+        /* a pair across the sets (2 of set 0, 4 of set 1) is none */
+        {2, -3, 0, 1, 3, -4, 0, 1, 4, -1, 1, 0.7, 1.4, -2, 0, 1, 2,
+         -1, -1, 0.7, 1.4, -5, 0, 1, 5}};
+    unsigned char later[NR];
+    res_root_pairs(rows[0], 1, NR, set, later);
+    ck_assert(!later[0] && later[1] && !later[2] && !later[3] && !later[4] && later[5]);
+    res_root_pairs(rows[1], 1, NR, set, later);
+    ck_assert(!later[0] && later[1] && !later[2] && later[3] && !later[4] && !later[5]);
+    res_root_pairs(rows[2], 1, NR, set, later);
+    for (int r = 0; r < NR; r++)
+        ck_assert(!later[r]);
+    res_root_pairs(rows[3], 1, NR, set, later);
+    for (int r = 0; r < NR; r++)
+        ck_assert(!later[r]);
+    struct res_spool *sp = res_spool_new(NC);
+    ck_assert_ptr_nonnull(sp);
+    for (int i = 0; i < 4; i++)
+        ck_assert_int_eq(res_spool_add(sp, rows[i]), 0);
+    /* root 5 without columns */
+    static const unsigned char cols[NR] = {1, 1, 1, 1, 1, 0};
+    struct res *tab = res_table();
+    res_col(tab, "v", NULL, "v", NULL, RES_C_NUM, 10, 0, 0);
+    for (int r = 0; r < NR - 1; r++)
+        for (int q = 0; q < 4; q++) {
+            char key[16];
+            snprintf(key, sizeof key, "r%d.%d", r, q);
+            res_col(tab, key, NULL, key, NULL, RES_C_NUM, 10, 0, 0);
+        }
+    ck_assert_int_eq(res_table_spool_roots(tab, sp, 1, NR, set, cols), 0);
+    struct strbuf sb = {0};
+    res_csv_table(tab, &sb);
+    const char *body = strchr(sb_str(&sb), '\n') + 1;
+    ck_assert_str_eq(body, "0.5,-1,2,1,0.4,,,,,-3,0,1,3,-4,0,1,4,-0.25,1.5,0.1,1.6\n"
+                           "1,-1,2,0.4,2.2,,,,,-1,2,0.4,2.2,,,,,-0.5,0,1,0.5\n"
+                           "1.5,-1,2,0.4,2.2,-1.1,2,0.4,2.2,-1,2,0.4,2.2,-1,2,0.4,2.2,"
+                           "-0.5,0,1,0.5\n"
+                           "2,-3,0,1,3,-4,0,1,4,-1,1,0.7,1.4,-2,0,1,2,-1,1,0.7,1.4\n");
+    sb_free(&sb);
+    /* columns that do not match: refused */
+    struct res *bad = res_table();
+    res_col(bad, "v", NULL, "v", NULL, RES_C_NUM, 10, 0, 0);
+    ck_assert_int_eq(res_table_spool_roots(bad, sp, 1, NR, set, cols), -1);
+    ck_assert(res_failed(bad));
+    res_free(bad);
+    res_free(tab);
+    res_spool_unref(sp);
+}
+END_TEST
+
 /* The streamed JSON line is json_dumps's of the same tree byte for byte, in pieces of
  * about 64 KB, whether the rows fill one block of the spool or many; res_json of a spool
  * column (a tree) too; the CSV of the spooled table is that of the table with cells. */
@@ -391,15 +487,19 @@ START_TEST(spool_json_csv)
         free(again);
         free(want);
         sb_free(&got.sb);
-        /* CSV: in pieces and whole */
+        /* CSV: in pieces and whole; the header that of the table with cells, every
+         * number the shortest text that reads back as the spool's (empty for NAN) */
         struct strbuf a = {0}, b = {0};
         res_csv_table(tt, &a);
         res_csv_table(ct, &b);
         ck_assert(!a.oom && !b.oom);
-        ck_assert_str_eq(sb_str(&b), sb_str(&a));
+        const char *sa = sb_str(&a), *sc = sb_str(&b);
+        ck_assert(strchr(sa, '\n') - sa == strchr(sc, '\n') - sc);
+        ck_assert(memcmp(sa, sc, (size_t)(strchr(sa, '\n') - sa)) == 0);
+        check_spooled_rows(strchr(sc, '\n') + 1, nrow, 3);
         struct collect cc = {{0}, 0, 0};
         ck_assert_int_eq(res_csv_table_stream(ct, collect_piece, &cc), 0);
-        ck_assert_str_eq(sb_str(&cc.sb), sb_str(&a));
+        ck_assert_str_eq(sb_str(&cc.sb), sc);
         sb_free(&a);
         sb_free(&b);
         sb_free(&cc.sb);
@@ -446,6 +546,7 @@ int main(void)
     tcase_add_test(tc, null_safety);
     tcase_add_test(tc, csv_numbers_as_printf);
     tcase_add_test(tc, spool_json_csv);
+    tcase_add_test(tc, spool_roots_pair_once);
     tcase_add_test(tc, spool_failures);
     suite_add_tcase(s, tc);
     return run_suite(s);
