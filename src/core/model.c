@@ -7,11 +7,20 @@
 #include <stdio.h>
 #include <string.h>
 
+/* s into dst of size bytes, cut short there as snprintf would (a copy, not a printf: a
+ * sweep builds its models at every point). */
+static void label_copy(char *dst, size_t size, const char *s)
+{
+    size_t n = strnlen(s, size - 1);
+    memcpy(dst, s, n);
+    dst[n] = 0;
+}
+
 void model_init(struct model *mo, const char *name, int n, int m, enum mode_hint hint,
                 const char *title, const char *source)
 {
     memset(mo, 0, sizeof *mo);
-    snprintf(mo->name, sizeof mo->name, "%s", name);
+    label_copy(mo->name, sizeof mo->name, name);
     mo->n = n;
     mo->m = m;
     mo->hint = hint;
@@ -19,12 +28,13 @@ void model_init(struct model *mo, const char *name, int n, int m, enum mode_hint
     mo->source = source;
 }
 
+
 void model_set_names(struct model *mo, const char *const *states, const char *const *inputs)
 {
     for (int i = 0; i < mo->n; i++)
-        snprintf(mo->state[i], MODEL_LABEL_MAX, "%s", states[i]);
+        label_copy(mo->state[i], MODEL_LABEL_MAX, states[i]);
     for (int j = 0; j < mo->m; j++)
-        snprintf(mo->input[j], MODEL_LABEL_MAX, "%s", inputs[j]);
+        label_copy(mo->input[j], MODEL_LABEL_MAX, inputs[j]);
 }
 
 int model_state(const struct model *mo, const char *name)
