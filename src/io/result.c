@@ -8,6 +8,9 @@
 
 #include <errno.h>
 #include <math.h>
+#ifdef SPLANE_HAVE_PTHREAD
+#include <pthread.h>
+#endif
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1693,62 +1696,120 @@ static char *spool_num(char *p, double x, int first)
     return p;
 }
 
-/* The CSV rows of spool s (columns in the order ord; for a spool of roots, t's lead
- * columns, then each root with columns once a pair) into ch. 0, or -1. */
+/* Rows from..to-1 of the block in s->buf (nb rows) as CSV text into out: columns in the
+ * order ord, or for a spool of roots t's lead columns, then each root with columns once a
+ * pair (res_root_pairs). row and line: room for one row's numbers and text. */
+struct csv_rows {
+    struct res_spool *s;
+    const struct res_table *t;
+    const int *ord;
+    int nb, from, to;
+    double *row;
+    char *line;
+    struct strbuf out;
+};
+
+static void csv_rows(struct csv_rows *w)
+{
+    const struct res_spool *s = w->s;
+    const struct res_table *t = w->t;
+    unsigned char later[RES_MAX_ROOTS];
+    w->out.len = 0;
+    for (int i = w->from; i < w->to; i++) {
+        char *p = w->line;
+        if (!t->nroot) {
+            for (int jj = 0; jj < t->ncol; jj++)
+                p = spool_num(p, s->buf[(size_t)w->ord[jj] * w->nb + i], jj == 0);
+        } else {
+            double *row = w->row;
+            for (int j = 0; j < s->ncol; j++)
+                row[j] = s->buf[(size_t)j * w->nb + i];
+            res_root_pairs(row, t->rlead, t->nroot, t->rset, later);
+            for (int j = 0; j < t->rlead; j++)
+                p = spool_num(p, row[j], j == 0);
+            for (int r = 0; r < t->nroot; r++) {
+                if (!t->rcols[r])
+                    continue;
+                const double *x = row + t->rlead + 4 * r;
+                if (later[r]) {
+                    memcpy(p, ",,,,", 4); /* the pair is in its first root's columns */
+                    p += 4;
+                    continue;
+                }
+                p = spool_num(p, x[0], p == w->line);
+                p = spool_num(p, fabs(x[1]), 0);
+                p = spool_num(p, x[2], 0);
+                p = spool_num(p, x[3], 0);
+            }
+        }
+        *p++ = '\n';
+        sb_append(&w->out, w->line, (size_t)(p - w->line));
+    }
+}
+
+#ifdef SPLANE_HAVE_PTHREAD
+static void *csv_rows_thread(void *arg)
+{
+    csv_rows(arg);
+    return NULL;
+}
+#endif
+
+/* The CSV rows of spool s (see csv_rows) into ch, block by block; each block's first half
+ * formatted on a second thread when there is one (the text is the same either way). 0, or
+ * -1. */
 static int spool_rows_csv(struct res_spool *s, const struct res_table *t, const int *ord,
                           struct chunk *ch)
 {
     if (spool_seal(s))
         return -1;
-    unsigned char later[RES_MAX_ROOTS];
     long nblock = (s->nrow + s->brows - 1) / s->brows;
-    /* a row, and its text at most: every number NUMFMT_MAX and its comma */
-    double *row = malloc(sizeof *row * (size_t)s->ncol);
-    char *line = malloc((size_t)s->ncol * (NUMFMT_MAX + 1) + 2);
-    if (!row || !line) {
-        free(row);
-        free(line);
-        return -1;
+    /* each part: a row, and its text at most (every number NUMFMT_MAX and its comma) */
+    struct csv_rows part[2];
+    memset(part, 0, sizeof part);
+    int bad = 0;
+    for (int q = 0; q < 2; q++) {
+        part[q].s = s;
+        part[q].t = t;
+        part[q].ord = ord;
+        part[q].row = malloc(sizeof(double) * (size_t)s->ncol);
+        part[q].line = malloc((size_t)s->ncol * (NUMFMT_MAX + 1) + 2);
+        bad |= !part[q].row || !part[q].line;
     }
-    for (long b = 0; b < nblock && !ch->bad; b++) {
+    for (long b = 0; b < nblock && !ch->bad && !bad; b++) {
         int nb;
         off_t off = spool_block(s, b, &nb);
         if (spool_read(s, off, s->buf, (size_t)nb * (size_t)s->ncol))
             break;
-        for (int i = 0; i < nb; i++) {
-            char *p = line;
-            if (!t->nroot) {
-                for (int jj = 0; jj < t->ncol; jj++)
-                    p = spool_num(p, s->buf[(size_t)ord[jj] * nb + i], jj == 0);
-            } else {
-                for (int j = 0; j < s->ncol; j++)
-                    row[j] = s->buf[(size_t)j * nb + i];
-                res_root_pairs(row, t->rlead, t->nroot, t->rset, later);
-                for (int j = 0; j < t->rlead; j++)
-                    p = spool_num(p, row[j], j == 0);
-                for (int r = 0; r < t->nroot; r++) {
-                    if (!t->rcols[r])
-                        continue;
-                    const double *x = row + t->rlead + 4 * r;
-                    if (later[r]) {
-                        memcpy(p, ",,,,", 4); /* the pair is in its first root's columns */
-                        p += 4;
-                        continue;
-                    }
-                    p = spool_num(p, x[0], p == line);
-                    p = spool_num(p, fabs(x[1]), 0);
-                    p = spool_num(p, x[2], 0);
-                    p = spool_num(p, x[3], 0);
-                }
-            }
-            *p++ = '\n';
-            sb_append(ch->sb, line, (size_t)(p - line));
-            chunk_flush(ch, 0);
+        int half = nb >= 256 ? nb / 2 : 0, threaded = 0;
+        part[0].nb = part[1].nb = nb;
+        part[0].from = 0;
+        part[0].to = part[1].from = half;
+        part[1].to = nb;
+#ifdef SPLANE_HAVE_PTHREAD
+        pthread_t th;
+        threaded = half > 0 && pthread_create(&th, NULL, csv_rows_thread, &part[0]) == 0;
+#endif
+        if (!threaded)
+            csv_rows(&part[0]);
+        csv_rows(&part[1]);
+#ifdef SPLANE_HAVE_PTHREAD
+        if (threaded)
+            pthread_join(th, NULL);
+#endif
+        for (int q = 0; q < 2; q++) {
+            bad |= part[q].out.oom;
+            if (part[q].out.len)
+                sb_append(ch->sb, part[q].out.s, part[q].out.len);
         }
+        chunk_flush(ch, 0);
     }
-    free(row);
-    free(line);
-    return ch->bad || s->err ? -1 : 0;
+    for (int q = 0; q < 2; q++) {
+        free(part[q].row);
+        free(part[q].line);
+        sb_free(&part[q].out);
+    }
+    return bad || ch->bad || s->err ? -1 : 0;
 }
 
 /* x as jansson writes a real with JSON_REAL_PRECISION(10) (its dtostr): "%.10g", ".0"
