@@ -909,235 +909,311 @@ static int emit_upto(struct ctx *c, struct sweep_result *r, int upto, int *emitt
     return 0;
 }
 
-/* The sweep of spec over v, its points handed to fn as their names are final (see
- * sweep_stream); names with continuity (cont) or as modes_from_eig gives each point's. */
-static int run_stream(const struct vehicle *v, const struct sweep_spec *spec, int threads,
-                      int cont, sweep_point_fn fn, void *arg, struct sweep_result *out,
-                      char **err)
-{
-    memset(out, 0, sizeof *out);
-    struct ctx c;
-    memset(&c, 0, sizeof c);
-    c.id = spec->param;
-    c.cont = cont;
-    c.from = spec->from;
-    c.to = spec->to;
-    c.n = spec->n;
-    c.log = spec->log;
-    if (check_spec(v, spec, &c, err))
-        return -1;
-    if (!(c.v = vehicle_clone(v)))
-        return err_set(err, "out of memory");
-    int n = spec->n, rc = -1, evcap = 0, gapcap = 0, emitted = -1, evq = 0, nowhere = 0;
-    struct pipe pp;
-    int piped = 0;
-    struct model mo[ANALYSIS_MAX_MODELS];
-    struct num_eig prev[ANALYSIS_MAX_MODELS], cur;
-    double norm[ANALYSIS_MAX_MODELS];
-    int have[ANALYSIS_MAX_MODELS] = {0}; /* prev[k] holds model k's last roots */
-    int ingap[ANALYSIS_MAX_MODELS] = {0}; /* the last point had no model k */
-    int fin[ANALYSIS_MAX_MODELS];          /* the last point of model k whose names are final */
+/* What the tracking of a run (run_stream) holds from one point to the next. */
+struct run {
+    struct ctx c;                            /* the sweep's (the pipe's main) */
+    struct sweep_result *out;                /* the summary and the branches' window */
+    int first[ANALYSIS_MAX_MODELS + 1];      /* model k's branches: first[k]..first[k+1]-1 */
+    int at[SWEEP_MAX_BRANCHES];              /* branch b follows root at[b] of prev */
+    struct model mo[ANALYSIS_MAX_MODELS];    /* each model as last built */
+    struct num_eig prev[ANALYSIS_MAX_MODELS]; /* model k's last roots (have[k]) */
+    double norm[ANALYSIS_MAX_MODELS];        /* model_norm of each at its last point */
+    int have[ANALYSIS_MAX_MODELS];           /* prev[k] holds model k's last roots */
+    int ingap[ANALYSIS_MAX_MODELS];          /* the last point had no model k */
+    int fin[ANALYSIS_MAX_MODELS];            /* the last point of model k whose names are final */
+    int named[ANALYSIS_MAX_MODELS];          /* the last naming of model k */
+    int changed[ANALYSIS_MAX_MODELS];        /* a change of character since that naming */
     unsigned char saved[ANALYSIS_MAX_MODELS][MODEL_MAX_N]; /* model k's names before its gap */
-    /* branch b of model k follows root at[b] of prev[k] */
-    int at[SWEEP_MAX_BRANCHES], first[ANALYSIS_MAX_MODELS + 1];
-    out->param = spec->param;
-    out->log = spec->log;
-    out->n = n;
-    out->nmodel = c.nm;
-    /* one branch per root of each model, at its first point where it exists */
-    for (int k = 0; k < c.nm; k++) {
-        snprintf(out->model[k], MODEL_NAME_MAX, "%s", c.name[k]);
+    int evcap, gapcap;                       /* room in out->event, out->gap */
+    int emitted, evq;                        /* emit_upto's */
+    int nowhere;                             /* 1: a model exists at no point (BUILD_MISSING) */
+    sweep_point_fn fn;                       /* the consumer */
+    void *arg;
+};
+
+/* The branches of u's models: one per root of each model at its first point where it
+ * exists, their window allocated. 0, or -1 with *err (u->nowhere: a model that exists at
+ * no point). */
+static int run_layout(struct run *u, char **err)
+{
+    struct ctx *c = &u->c;
+    struct sweep_result *out = u->out;
+    for (int k = 0; k < c->nm; k++) {
+        snprintf(out->model[k], MODEL_NAME_MAX, "%s", c->name[k]);
         int i0 = 0, b;
         char *e = NULL;
-        while ((b = build(&c, value_at(&c, i0), k, &mo[k], &e)) == BUILD_MISSING && i0 < n - 1) {
+        while ((b = build(c, value_at(c, i0), k, &u->mo[k], &e)) == BUILD_MISSING &&
+               i0 < c->n - 1) {
             drop_err(&e);
             i0++;
-            if (core_interrupt) {
-                err_set(err, "interrupted");
-                goto fail;
-            }
+            if (core_interrupt)
+                return err_set(err, "interrupted");
         }
         drop_err(&e);
         if (b == BUILD_MISSING) {
-            err_set(err, "sweep: model '%s' exists at no point of the sweep (%s)", c.name[k],
-                    c.why);
-            nowhere = 1;
-            goto fail;
+            u->nowhere = 1;
+            return err_set(err, "sweep: model '%s' exists at no point of the sweep (%s)",
+                           c->name[k], c->why);
         }
-        if (b && build(&c, value_at(&c, i0), k, &mo[k], err))
-            goto fail; /* the error again, for the caller */
-        first[k] = out->nbranch;
-        out->nbranch += mo[k].n;
-        fin[k] = -1;
+        if (b && build(c, value_at(c, i0), k, &u->mo[k], err))
+            return -1; /* the error again, for the caller */
+        u->first[k] = out->nbranch;
+        out->nbranch += u->mo[k].n;
+        u->fin[k] = -1;
     }
-    first[c.nm] = out->nbranch;
+    u->first[c->nm] = out->nbranch;
     if (!(out->branch = calloc((size_t)out->nbranch, sizeof *out->branch)))
-        goto oom;
+        return err_set(err, "out of memory");
     for (int b = 0; b < out->nbranch; b++) {
         struct sweep_branch *br = &out->branch[b];
         /* the window: re, im, zeta, wn in one block */
         if (!(br->re = malloc(sizeof(double) * 4 * SWEEP_RING)) ||
             !(br->name = malloc(SWEEP_RING)))
-            goto oom;
+            return err_set(err, "out of memory");
         br->im = br->re + SWEEP_RING;
         br->zeta = br->im + SWEEP_RING;
         br->wn = br->zeta + SWEEP_RING;
     }
-    for (int k = 0; k < c.nm; k++)
-        for (int b = first[k]; b < first[k + 1]; b++) {
+    for (int k = 0; k < c->nm; k++)
+        for (int b = u->first[k]; b < u->first[k + 1]; b++) {
             out->branch[b].model = k;
-            out->branch[b].root0 = at[b] = b - first[k];
+            out->branch[b].root0 = u->at[b] = b - u->first[k];
         }
-    if (pipe_start(&pp, &c, v, threads))
-        goto oom;
+    return 0;
+}
+
+/* Model k's roots at point i into *cur: at its first point solved here with both
+ * eigenvector sets, otherwise the pipe's solve. 0, -1 with *err, or BUILD_MISSING (the
+ * model does not exist there: why in u->c.why). */
+static int run_roots(struct run *u, struct pipe *pp, int i, int k, struct num_eig *cur,
+                     char **err)
+{
+    struct ctx *c = &u->c;
+    if (!u->have[k]) {
+        int src = solve_at(c, value_at(c, i), k, &u->mo[k], cur, 1, err);
+        if (!src)
+            u->norm[k] = model_norm(&u->mo[k]);
+        return src;
+    }
+    struct solved *x = pipe_get(pp, i, k);
+    if (x->rc == 0) {
+        *cur = x->e;
+        memset(&x->e, 0, sizeof x->e); /* taken */
+        u->norm[k] = x->norm;
+    } else if (x->rc == BUILD_MISSING) {
+        snprintf(c->why, sizeof c->why, "%s", x->why);
+    } else {
+        *err = x->err;
+        x->err = NULL;
+        if (!*err)
+            err_set(err, "out of memory");
+    }
+    return x->rc;
+}
+
+/* Point i without model k: the points since its last naming named before the gap, its
+ * names kept to go on from after it, the point recorded in a gap. 0, or -1 with *err. */
+static int run_gap(struct run *u, int i, int k, char **err)
+{
+    int f = u->first[k], l = u->first[k + 1];
+    drop_err(err);
+    if (u->have[k] && !u->ingap[k] && u->named[k] < i - 1 &&
+        name_upto(&u->c, u->out, k, f, l, i - 1, &u->named[k], u->changed[k], err))
+        return -1;
+    if (u->have[k] && !u->ingap[k])
+        names_of(u->out, f, l, i - 1, u->saved[k]); /* to go on from after the gap */
+    u->changed[k] = 0;
+    gap_at(u->out, &u->c, k, f, l, i, &u->gapcap);
+    u->ingap[k] = 1;
+    u->fin[k] = i;
+    return 0;
+}
+
+/* Model k's roots cur at point i matched to its last ones (the branches' roots at[]
+ * moved on; across a gap by continuity with the last before it), every change of
+ * character located (bisect) and recorded (*event_here = 1), cur then the last roots
+ * (taken, also on failure). 0, or -1 with *err. */
+static int run_match(struct run *u, int i, int k, struct num_eig *cur, int *event_here,
+                     char **err)
+{
+    struct ctx *c = &u->c;
+    int f = u->first[k], l = u->first[k + 1];
+    if (!u->have[k]) {
+        for (int b = f; b < l; b++)
+            u->out->branch[b].first = i;
+        u->prev[k] = *cur;
+        u->have[k] = 1;
+        return 0;
+    }
+    struct num_eig *prev = &u->prev[k];
+    int map[TRACK_MAX_N];
+    if (u->ingap[k]) {
+        track_match(prev, cur, map);
+    } else if (advance(c, k, prev, value_at(c, i - 1), cur, value_at(c, i), 0, map, err) ||
+               match_neutral(c, u->out, k, f, l, i, prev, cur, u->at,
+                             1e-10 * fmax(u->norm[k], 1), &u->named[k], &u->changed[k], map,
+                             err)) {
+        num_eig_free(cur);
+        return -1;
+    }
+    for (int b = f; b < l && !u->ingap[k]; b++) {
+        int j0 = u->at[b], j1 = map[j0];
+        int was = cimag(prev->lambda[j0]) != 0, is = cimag(cur->lambda[j1]) != 0;
+        if (was == is)
+            continue;
+        struct sweep_event ev = {SWEEP_EV_CHARACTER, b, i, 0, was, is, 0, 0};
+        if (bisect(c, k, prev, value_at(c, i - 1), j0, value_at(c, i), &ev.value, err) ||
+            (add_event(u->out, &u->evcap, &ev) && err_set(err, "out of memory"))) {
+            num_eig_free(cur);
+            return -1;
+        }
+        *event_here = u->changed[k] = 1;
+    }
+    for (int b = f; b < l; b++)
+        u->at[b] = map[u->at[b]];
+    num_eig_free(prev);
+    *prev = *cur;
+    return 0;
+}
+
+/* Model k's branches at point i from its last roots: re, im, zeta, wn in the window, with
+ * rounding shown as 0, as modes_from_eig shows it: a root within the zero tolerance (a
+ * neutral integrator's), and a real part within it. */
+static void run_store(struct run *u, int i, int k)
+{
+    const struct num_eig *e = &u->prev[k];
+    double tol = 1e-10 * fmax(u->norm[k], 1);
+    for (int b = u->first[k]; b < u->first[k + 1]; b++) {
+        struct sweep_branch *br = &u->out->branch[b];
+        double complex lam = e->lambda[u->at[b]];
+        struct mode_metrics mm;
+        if (cabs(lam) <= tol)
+            lam = 0;
+        else if (fabs(creal(lam)) <= tol)
+            lam = CMPLX(0.0, cimag(lam));
+        mode_metrics(lam, tol, &mm);
+        br->re[W(i)] = creal(lam);
+        br->im[W(i)] = cimag(lam);
+        br->zeta[W(i)] = mm.zeta;
+        br->wn[W(i)] = mm.wn;
+    }
+}
+
+/* Names model k's branches at point i when it is time: every SWEEP_NAME_EVERY points, at
+ * the ends and after a change of character (event_here); between two namings that agree,
+ * with no change between, the names carry over; otherwise every point between is named.
+ * The first point of the model (fresh) and the first after a gap are named at once.
+ * 0, or -1 with *err. */
+static int run_names(struct run *u, int i, int k, int fresh, int event_here, char **err)
+{
+    int f = u->first[k], l = u->first[k + 1];
+    if (u->ingap[k] || fresh) {
+        if (names_at(&u->c, u->out, k, f, l, i, fresh ? NULL : u->saved[k], err))
+            return -1;
+        u->named[k] = i;
+        u->changed[k] = 0;
+        u->fin[k] = i;
+    } else if (i == u->c.n - 1 || event_here || i - u->named[k] >= SWEEP_NAME_EVERY) {
+        if (name_upto(&u->c, u->out, k, f, l, i, &u->named[k], u->changed[k], err))
+            return -1;
+        u->changed[k] = 0;
+        u->fin[k] = i;
+    }
+    u->ingap[k] = 0;
+    return 0;
+}
+
+/* Point i of every model tracked, named when it is time, and the points whose names are
+ * final handed on (emit_upto). 0, or -1 with *err. */
+static int run_point(struct run *u, struct pipe *pp, int i, char **err)
+{
+    for (int k = 0; k < u->c.nm; k++) {
+        int event_here = 0, fresh = !u->have[k];
+        struct num_eig cur;
+        int src = run_roots(u, pp, i, k, &cur, err);
+        if (src == BUILD_MISSING) {
+            if (run_gap(u, i, k, err))
+                return -1;
+            continue;
+        }
+        if (src || run_match(u, i, k, &cur, &event_here, err))
+            return -1;
+        run_store(u, i, k);
+        if (run_names(u, i, k, fresh, event_here, err))
+            return -1;
+    }
+    int upto = i;
+    for (int k = 0; k < u->c.nm; k++)
+        upto = u->fin[k] < upto ? u->fin[k] : upto;
+    return emit_upto(&u->c, u->out, upto, &u->emitted, &u->evq, &u->evcap, u->fn, u->arg,
+                     err);
+}
+
+/* The sweep of spec over v, its points handed to fn as their names are final (see
+ * sweep_stream); names with continuity (cont) or as modes_from_eig gives each point's.
+ * 0, -1 with *err, or BUILD_MISSING (a model that exists at no point) with *err. */
+static int run_stream(const struct vehicle *v, const struct sweep_spec *spec, int threads,
+                      int cont, sweep_point_fn fn, void *arg, struct sweep_result *out,
+                      char **err)
+{
+    memset(out, 0, sizeof *out);
+    struct run *u = calloc(1, sizeof *u);
+    if (!u)
+        return err_set(err, "out of memory");
+    struct ctx *c = &u->c;
+    c->id = spec->param;
+    c->cont = cont;
+    c->from = spec->from;
+    c->to = spec->to;
+    c->n = spec->n;
+    c->log = spec->log;
+    if (check_spec(v, spec, c, err)) {
+        free(u);
+        return -1;
+    }
+    if (!(c->v = vehicle_clone(v))) {
+        free(u);
+        return err_set(err, "out of memory");
+    }
+    u->out = out;
+    u->emitted = -1;
+    u->fn = fn;
+    u->arg = arg;
+    out->param = spec->param;
+    out->log = spec->log;
+    out->n = spec->n;
+    out->nmodel = c->nm;
+    struct pipe pp;
+    int rc = -1, piped = 0;
+    if (run_layout(u, err))
+        goto done;
+    if (pipe_start(&pp, c, v, threads)) {
+        err_set(err, "out of memory");
+        goto done;
+    }
     piped = 1;
-    /* the last naming of model k (a point where it exists), whether a change of character
-     * came after it */
-    int named[ANALYSIS_MAX_MODELS] = {0}, changed[ANALYSIS_MAX_MODELS] = {0};
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < spec->n; i++) {
         if (i > 0 && core_interrupt) {
             err_set(err, "interrupted");
-            goto fail;
+            goto done;
         }
-        for (int k = 0; k < c.nm; k++) {
-            int event_here = 0, f = first[k], l = first[k + 1], fresh = !have[k], src;
-            if (fresh) {
-                /* the model's first point: solved with both eigenvector sets */
-                src = solve_at(&c, value_at(&c, i), k, &mo[k], &cur, 1, err);
-                if (!src)
-                    norm[k] = model_norm(&mo[k]);
-            } else {
-                struct solved *x = pipe_get(&pp, i, k);
-                src = x->rc;
-                if (src == 0) {
-                    cur = x->e;
-                    memset(&x->e, 0, sizeof x->e); /* taken */
-                    norm[k] = x->norm;
-                } else if (src == BUILD_MISSING) {
-                    snprintf(c.why, sizeof c.why, "%s", x->why);
-                } else {
-                    *err = x->err ? x->err : NULL;
-                    x->err = NULL;
-                    if (!*err)
-                        err_set(err, "out of memory");
-                }
-            }
-            if (src == BUILD_MISSING) {
-                drop_err(err);
-                /* the points since the last naming are named before the gap */
-                if (have[k] && !ingap[k] && named[k] < i - 1 &&
-                    name_upto(&c, out, k, f, l, i - 1, &named[k], changed[k], err))
-                    goto fail;
-                if (have[k] && !ingap[k])
-                    names_of(out, f, l, i - 1, saved[k]); /* to go on from after the gap */
-                changed[k] = 0;
-                gap_at(out, &c, k, f, l, i, &gapcap);
-                ingap[k] = 1;
-                fin[k] = i;
-                continue;
-            }
-            if (src)
-                goto fail;
-            if (fresh) {
-                for (int b = f; b < l; b++)
-                    out->branch[b].first = i;
-                prev[k] = cur;
-                have[k] = 1;
-            } else {
-                int map[TRACK_MAX_N];
-                if (ingap[k]) {
-                    /* across a gap: by continuity with the last roots before it */
-                    track_match(&prev[k], &cur, map);
-                } else if (advance(&c, k, &prev[k], value_at(&c, i - 1), &cur, value_at(&c, i),
-                                   0, map, err) ||
-                           match_neutral(&c, out, k, f, l, i, &prev[k], &cur, at,
-                                         1e-10 * fmax(norm[k], 1), &named[k], &changed[k],
-                                         map, err)) {
-                    num_eig_free(&cur);
-                    goto fail;
-                }
-                for (int b = f; b < l && !ingap[k]; b++) {
-                    int j0 = at[b], j1 = map[j0];
-                    if ((cimag(prev[k].lambda[j0]) != 0) != (cimag(cur.lambda[j1]) != 0)) {
-                        struct sweep_event ev = {SWEEP_EV_CHARACTER, b, i, 0,
-                                                 cimag(prev[k].lambda[j0]) != 0,
-                                                 cimag(cur.lambda[j1]) != 0, 0, 0};
-                        if (bisect(&c, k, &prev[k], value_at(&c, i - 1), j0, value_at(&c, i),
-                                   &ev.value, err)) {
-                            num_eig_free(&cur);
-                            goto fail;
-                        }
-                        if (add_event(out, &evcap, &ev)) {
-                            num_eig_free(&cur);
-                            goto oom;
-                        }
-                        event_here = changed[k] = 1;
-                    }
-                }
-                for (int b = f; b < l; b++)
-                    at[b] = map[at[b]];
-                num_eig_free(&prev[k]);
-                prev[k] = cur;
-            }
-            const struct num_eig *e = &prev[k];
-            double tol = 1e-10 * fmax(norm[k], 1);
-            for (int b = f; b < l; b++) {
-                struct sweep_branch *br = &out->branch[b];
-                double complex lam = e->lambda[at[b]];
-                struct mode_metrics mm;
-                /* rounding shown as 0, as modes_from_eig shows it: a root within the zero
-                 * tolerance (a neutral integrator's), and a real part within it */
-                if (cabs(lam) <= tol)
-                    lam = 0;
-                else if (fabs(creal(lam)) <= tol)
-                    lam = CMPLX(0.0, cimag(lam));
-                mode_metrics(lam, tol, &mm);
-                br->re[W(i)] = creal(lam);
-                br->im[W(i)] = cimag(lam);
-                br->zeta[W(i)] = mm.zeta;
-                br->wn[W(i)] = mm.wn;
-            }
-            /* Names: every SWEEP_NAME_EVERY points, at the ends and after a change of
-             * character; between two namings that agree, with no change between, the
-             * names carry over; otherwise every point between is named. The first point
-             * of the model and the first after a gap are named at once. */
-            if (ingap[k] || fresh) {
-                if (names_at(&c, out, k, f, l, i, fresh ? NULL : saved[k], err))
-                    goto fail;
-                named[k] = i;
-                changed[k] = 0;
-                fin[k] = i;
-            } else if (i == n - 1 || event_here || i - named[k] >= SWEEP_NAME_EVERY) {
-                if (name_upto(&c, out, k, f, l, i, &named[k], changed[k], err))
-                    goto fail;
-                changed[k] = 0;
-                fin[k] = i;
-            }
-            ingap[k] = 0;
-        }
-        int upto = i;
-        for (int k = 0; k < c.nm; k++)
-            upto = fin[k] < upto ? fin[k] : upto;
-        if (emit_upto(&c, out, upto, &emitted, &evq, &evcap, fn, arg, err))
-            goto fail;
+        if (run_point(u, &pp, i, err))
+            goto done;
     }
     if (out->nevent > 1)
         qsort(out->event, (size_t)out->nevent, sizeof *out->event, cmp_event);
     rc = 0;
-    goto done;
-oom:
-    err_set(err, "out of memory");
-fail:
-    rc = nowhere ? BUILD_MISSING : -1;
 done:
+    if (rc)
+        rc = u->nowhere ? BUILD_MISSING : -1;
     if (piped)
         pipe_end(&pp);
-    for (int k = 0; k < c.nm; k++)
-        if (have[k])
-            num_eig_free(&prev[k]);
-    out->nsolve = c.nsolve;
-    vehicle_free(c.v);
-    free(c.an);
+    for (int k = 0; k < c->nm; k++)
+        if (u->have[k])
+            num_eig_free(&u->prev[k]);
+    out->nsolve = c->nsolve;
+    vehicle_free(c->v);
+    free(c->an);
     /* the window goes: a streamed result keeps the branches' models and first points */
     for (int b = 0; out->branch && b < out->nbranch; b++) {
         free(out->branch[b].re);
@@ -1147,6 +1223,7 @@ done:
     }
     if (rc)
         sweep_free(out);
+    free(u);
     return rc;
 }
 
