@@ -318,6 +318,11 @@ tests_bench_bench_core_SOURCES = tests/bench/bench_core.c
 tests_bench_bench_core_LDADD = $(LIBSPLANE_LIBS)
 EXTRA_PROGRAMS += tests/bench/bench_nonlin
 EXTRA_PROGRAMS += tests/bench/bench_sens
+# an empty program linked with splane's shared libraries, every one loaded (bench.sh)
+EXTRA_PROGRAMS += tests/bench/empty
+tests_bench_empty_SOURCES = tests/bench/empty.c
+tests_bench_empty_LDFLAGS = -Wl,--no-as-needed
+tests_bench_empty_LDADD = $(UI_LIBS) $(LIBSPLANE_LIBS)
 tests_bench_bench_sens_SOURCES = tests/bench/bench_sens.c
 tests_bench_bench_sens_LDADD = $(LIBSPLANE_LIBS)
 tests_bench_bench_nonlin_SOURCES = tests/bench/bench_nonlin.c
@@ -329,7 +334,7 @@ CLEANFILES = $(EXTRA_PROGRAMS)
 BENCH_LINK = $(CCLD) $(splane_CFLAGS) $(CFLAGS) $(SAN_CFLAGS) $(LDFLAGS)
 CLEANFILES += tests/bench/splane-shared tests/bench/splane-static
 bench: splane tests/bench/bench_core tests/bench/bench_nonlin tests/bench/bench_sweep \
-	tests/bench/bench_sens
+	tests/bench/bench_sens tests/bench/empty
 	$(AM_V_CCLD)$(BENCH_LINK) -o tests/bench/splane-shared $(splane_OBJECTS) libsplane.a \
 	  $(SHARED_UI_LIBS) $(SHARED_ENGINE_LIBS) -lm $(LIBS)
 	$(AM_V_CCLD)rm -f tests/bench/splane-static; if test -n '$(STATIC_ENGINE_LIBS)'; then \

@@ -5,8 +5,10 @@
 #     engine's trim, linearization and 60 s responses (bench_nonlin), the F-16's against
 #     GNU Octave (tests/bench/octave-f16.m) when installed; a tracked 100,000-point
 #     sweep against a dgeev loop, and sens in eig-equivalents (bench_sweep; bench_sens: the
-#     engine and the 'sens lat' command); the same sweep as a whole process against GNU
-#     Octave (tests/bench/octave-sweep.m) when octave-cli is installed
+#     engine and the 'sens lat' command); the same sweep as a whole process against the
+#     dgeev floor as a process and GNU Octave (tests/bench/octave-sweep.m) when octave-cli
+#     is installed, in one run; the numeric job against an empty program with the same
+#     shared libraries (tests/bench/empty.c)
 #  3. plots: a splane script rendering the two demo PNGs through its persistent gnuplot,
 #     against gnuplot rendering the same two dry-run scripts in one process, and one
 #     gnuplot process per plot. Goal: splane <= 1.3x gnuplot's own time.
@@ -132,19 +134,47 @@ else
     echo "the F-16 against GNU Octave: octave-cli not installed"
 fi
 "$top_builddir/tests/bench/bench_sweep" vehicles/bizjet.veh
-# the same sweep as whole processes: splane (load, tracked sweep, CSV) against GNU Octave's
-# loop of eig and dlmwrite (tests/bench/octave-sweep.m), when installed; median of 3 each
-if command -v octave-cli >/dev/null 2>&1; then
-    N=3
-    ss=$(med "$SPLANE" -c "load vehicles/bizjet.veh; export -f csv $T/s.csv sweep Nbeta 0.5 3 100000 lat")
-    so=$(med octave-cli --norc -q tests/bench/octave-sweep.m "$T/o.csv")
-    N=${BENCH_RUNS:-11}
-    echo "sweep Nbeta 0.5 3 100000 lat to CSV, whole process, median of 3:"
-    echo "  splane (tracked, both cores)           $ss ms"
-    echo "  GNU Octave (eig loop, dlmwrite)        $so ms   Octave/splane $(ratio "$so" "$ss")x (goal >= 5x)"
+# the same sweep as whole processes, in rounds that take each in turn (a load that comes
+# and goes then weighs on all three alike), medians of 5: splane (load, tracked sweep on
+# both cores, CSV), the floor (bench_sweep ... floor: the same matrices' eigenvalues by a
+# bare dgeev loop in C, one thread, nothing written) and GNU Octave's loop of eig and
+# dlmwrite (tests/bench/octave-sweep.m) when installed
+once() {
+    s=$(date +%s%N)
+    "$@" >/dev/null 2>&1
+    e=$(date +%s%N)
+    echo $(((e - s) / 1000))
+}
+medf() { sort -n "$1" | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)]/1000}'; }
+have_octave=0
+command -v octave-cli >/dev/null 2>&1 && have_octave=1
+: >"$T/t.splane"
+: >"$T/t.floor"
+: >"$T/t.octave"
+for r in 1 2 3 4 5; do
+    once "$SPLANE" -c "load vehicles/bizjet.veh; export -f csv $T/s.csv sweep Nbeta 0.5 3 100000 lat" >>"$T/t.splane"
+    once "$top_builddir/tests/bench/bench_sweep" vehicles/bizjet.veh 100000 floor >>"$T/t.floor"
+    [ $have_octave = 1 ] && once octave-cli --norc -q tests/bench/octave-sweep.m "$T/o.csv" >>"$T/t.octave"
+done
+ss=$(medf "$T/t.splane")
+sf=$(medf "$T/t.floor")
+echo "sweep Nbeta 0.5 3 100000 lat to CSV, whole processes, interleaved, median of 5 (ms):"
+echo "  splane (tracked, both cores, CSV of $(wc -c <"$T/s.csv") bytes)  $ss"
+echo "  floor: a dgeev loop over the same matrices (C, one thread, no output)  $sf   splane/floor $(ratio "$ss" "$sf")"
+if [ $have_octave = 1 ]; then
+    so=$(medf "$T/t.octave")
+    echo "  GNU Octave (eig loop, dlmwrite)        $so   Octave/splane $(ratio "$so" "$ss")x (goal >= 5x)"
 else
-    echo "sweep against GNU Octave: octave-cli not installed"
+    echo "  GNU Octave: octave-cli not installed"
 fi
+# the numeric job as a process against an empty program linked with the same shared
+# libraries (tests/bench/empty.c): what splane adds to the dynamic loader's start-up
+job="load vehicles/bizjet.veh; compare lat; tf lat p dA; modes"
+te=$(per_run "$top_builddir/tests/bench/empty")
+tj=$(per_run "$SPLANE" -c "$job")
+echo "numeric job '$job', median of 5 batches of 100 runs:"
+echo "  empty program, the same shared libraries  $te ms"
+echo "  splane                                    $tj ms   splane/empty $(ratio "$tj" "$te") (goal <= 1.2)"
 # sens of every parameter of lat in eig-equivalents, the engine and the command
 "$top_builddir/tests/bench/bench_sens" vehicles/bizjet.veh
 

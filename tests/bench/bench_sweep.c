@@ -1,5 +1,6 @@
 /* bench_sweep.c - a tracked sweep of `lat` over N values of Nbeta (0.5 -> 3,
- * N = 100,000 unless argv[2] says) on the business jet against the single-thread floor, a
+ * N = 100,000 unless argv[2] says; argv[3] "floor": only the dgeev loop, for bench.sh to
+ * time as a process) on the business jet against the single-thread floor, a
  * bare LAPACKE dgeev loop over the same matrices in the same run (eigenvalues only, and
  * with both eigenvector sets, which the tracking and the naming need); and sens of every
  * parameter of `lat` in eig-equivalents (one num_eig_solve of the 4x4 with vectors).
@@ -59,6 +60,16 @@ int main(int argc, char **argv)
         memcpy(mats + 16 * p, mo.a, sizeof(double) * 16);
     }
     vehicle_free(c);
+    if (argc > 3 && strcmp(argv[3], "floor") == 0) {
+        /* the floor as a whole process (bench.sh times it beside splane and Octave): the
+         * same matrices' eigenvalues, dgeev alone, nothing written */
+        double t = dgeev_loop(mats, n, 'N');
+        printf("dgeev loop over %d matrices: %.1f ms\n", n, t * 1e3);
+        free(vals);
+        free(mats);
+        vehicle_free(v);
+        return 0;
+    }
     enum { RUNS = 3 };
     double tn[RUNS], tv[RUNS], ts[RUNS];
     const char *lat[] = {"lat"};
