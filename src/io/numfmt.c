@@ -244,6 +244,21 @@ int numfmt_shortest(char *buf, double x)
         buf[n] = 0;
         return n;
     }
+    double ax = fabs(x);
+    if (ax < 1e15 && ax == (double)(uint64_t)ax) {
+        /* a whole number below 10^15: its digits are the shortest, in fixed notation */
+        uint64_t w = (uint64_t)ax;
+        char t[20];
+        int nt = 0;
+        while (w) {
+            t[nt++] = (char)('0' + w % 10);
+            w /= 10;
+        }
+        while (nt)
+            buf[n++] = t[--nt];
+        buf[n] = 0;
+        return n;
+    }
     uint64_t d;
     int e10;
     int nd = numfmt_digits(x, &d, &e10);

@@ -1736,6 +1736,19 @@ static void csv_rows(struct csv_rows *w)
                     p += 4;
                     continue;
                 }
+                if (x[1] == 0 && x[3] == fabs(x[0]) && isfinite(x[0])) {
+                    /* a real root: wn is |re|, written again from re's text */
+                    char *re = p + (p != w->line);
+                    p = spool_num(p, x[0], p == w->line);
+                    const char *mag = re + (*re == '-');
+                    size_t len = (size_t)(p - mag);
+                    memcpy(p, ",0", 2);
+                    p = spool_num(p + 2, x[2], 0);
+                    *p++ = ',';
+                    memmove(p, mag, len);
+                    p += len;
+                    continue;
+                }
                 p = spool_num(p, x[0], p == w->line);
                 p = spool_num(p, fabs(x[1]), 0);
                 p = spool_num(p, x[2], 0);

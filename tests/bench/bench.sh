@@ -139,31 +139,44 @@ fi
 # both cores, CSV), the floor (bench_sweep ... floor: the same matrices' eigenvalues by a
 # bare dgeev loop in C, one thread, nothing written) and GNU Octave's loop of eig and
 # dlmwrite (tests/bench/octave-sweep.m) when installed
+# once TAG CMD...: one run of CMD, its wall time (and with /usr/bin/time its CPU time, user
+# + system, both threads' of splane) in ms appended to $T/w.TAG ($T/c.TAG)
 once() {
+    tag=$1
+    shift
     s=$(date +%s%N)
-    "$@" >/dev/null 2>&1
+    if [ -x /usr/bin/time ]; then
+        /usr/bin/time -f "%U %S" -o "$T/cpu" "$@" >/dev/null 2>&1
+        awk '{printf "%d\n", ($1 + $2) * 1000000}' "$T/cpu" >>"$T/c.$tag"
+    else
+        "$@" >/dev/null 2>&1
+    fi
     e=$(date +%s%N)
-    echo $(((e - s) / 1000))
+    echo $(((e - s) / 1000)) >>"$T/w.$tag"
 }
-medf() { sort -n "$1" | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)]/1000}'; }
+medf() { [ -s "$1" ] && sort -n "$1" | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)]/1000}' || echo "?"; }
 have_octave=0
 command -v octave-cli >/dev/null 2>&1 && have_octave=1
-: >"$T/t.splane"
-: >"$T/t.floor"
-: >"$T/t.octave"
+rm -f "$T"/w.* "$T"/c.*
 for r in 1 2 3 4 5; do
-    once "$SPLANE" -c "load vehicles/bizjet.veh; export -f csv $T/s.csv sweep Nbeta 0.5 3 100000 lat" >>"$T/t.splane"
-    once "$top_builddir/tests/bench/bench_sweep" vehicles/bizjet.veh 100000 floor >>"$T/t.floor"
-    [ $have_octave = 1 ] && once octave-cli --norc -q tests/bench/octave-sweep.m "$T/o.csv" >>"$T/t.octave"
+    once splane "$SPLANE" -c "load vehicles/bizjet.veh; export -f csv $T/s.csv sweep Nbeta 0.5 3 100000 lat"
+    once floor "$top_builddir/tests/bench/bench_sweep" vehicles/bizjet.veh 100000 floor
+    [ $have_octave = 1 ] && once octave octave-cli --norc -q tests/bench/octave-sweep.m "$T/o.csv"
 done
-ss=$(medf "$T/t.splane")
-sf=$(medf "$T/t.floor")
 echo "sweep Nbeta 0.5 3 100000 lat to CSV, whole processes, interleaved, median of 5 (ms):"
-echo "  splane (tracked, both cores, CSV of $(wc -c <"$T/s.csv") bytes)  $ss"
-echo "  floor: a dgeev loop over the same matrices (C, one thread, no output)  $sf   splane/floor $(ratio "$ss" "$sf")"
+echo "                                            wall      CPU (user + system)"
+ws=$(medf "$T/w.splane")
+cs=$(medf "$T/c.splane")
+wf=$(medf "$T/w.floor")
+cf=$(medf "$T/c.floor")
+printf '  splane (tracked, both cores, CSV)  %9s  %9s   (%s bytes of CSV)\n' "$ws" "$cs" "$(wc -c <"$T/s.csv")"
+printf '  floor: dgeev loop, same matrices   %9s  %9s   splane/floor wall %s\n' "$wf" "$cf" "$(ratio "$ws" "$wf")"
+echo "    (C, one thread, nothing written: bench_sweep FILE N floor)"
 if [ $have_octave = 1 ]; then
-    so=$(medf "$T/t.octave")
-    echo "  GNU Octave (eig loop, dlmwrite)        $so   Octave/splane $(ratio "$so" "$ss")x (goal >= 5x)"
+    wo=$(medf "$T/w.octave")
+    co=$(medf "$T/c.octave")
+    printf '  GNU Octave (eig loop, dlmwrite)    %9s  %9s\n' "$wo" "$co"
+    echo "  Octave/splane: wall $(ratio "$wo" "$ws")x, CPU $([ "$cs" != "?" ] && ratio "$co" "$cs" || echo "?")x (goal >= 5x)"
 else
     echo "  GNU Octave: octave-cli not installed"
 fi
