@@ -23,6 +23,7 @@ libsplane_a_SOURCES = \
 	src/core/builders.h src/core/lat.c src/core/lon.c src/core/underwater.c src/core/tf.c src/core/tf.h \
 	src/io/vehfile.c src/io/vehfile.h \
 	src/io/numparse.c src/io/numparse.h \
+	src/io/numfmt.c src/io/numfmt.h \
 	src/io/out.c src/io/out.h \
 	src/io/result.c src/io/result.h \
 	src/cmd/session.c src/cmd/session.h \
@@ -83,6 +84,7 @@ UNIT_TESTS += tests/unit/test_save
 UNIT_TESTS += tests/unit/test_track
 UNIT_TESTS += tests/unit/test_descr
 UNIT_TESTS += tests/unit/test_numparse
+UNIT_TESTS += tests/unit/test_numfmt
 UNIT_TESTS += tests/unit/test_result
 UNIT_TESTS += tests/unit/test_hq
 UNIT_TESTS += tests/unit/test_shape
@@ -251,6 +253,11 @@ tests_bench_bench_core_SOURCES = tests/bench/bench_core.c
 tests_bench_bench_core_LDADD = $(LIBSPLANE_LIBS)
 EXTRA_PROGRAMS += tests/bench/bench_nonlin
 EXTRA_PROGRAMS += tests/bench/bench_sens
+# an empty program linked with splane's shared libraries, every one loaded (bench.sh)
+EXTRA_PROGRAMS += tests/bench/empty
+tests_bench_empty_SOURCES = tests/bench/empty.c
+tests_bench_empty_LDFLAGS = -Wl,--no-as-needed
+tests_bench_empty_LDADD = $(UI_LIBS) $(LIBSPLANE_LIBS)
 tests_bench_bench_sens_SOURCES = tests/bench/bench_sens.c
 tests_bench_bench_sens_LDADD = $(LIBSPLANE_LIBS)
 tests_bench_bench_nonlin_SOURCES = tests/bench/bench_nonlin.c
@@ -262,7 +269,7 @@ CLEANFILES = $(EXTRA_PROGRAMS)
 BENCH_LINK = $(CCLD) $(splane_CFLAGS) $(CFLAGS) $(SAN_CFLAGS) $(LDFLAGS)
 CLEANFILES += tests/bench/splane-shared tests/bench/splane-static
 bench: splane tests/bench/bench_core tests/bench/bench_nonlin tests/bench/bench_sweep \
-	tests/bench/bench_sens
+	tests/bench/bench_sens tests/bench/empty
 	$(AM_V_CCLD)$(BENCH_LINK) -o tests/bench/splane-shared $(splane_OBJECTS) libsplane.a \
 	  $(SHARED_UI_LIBS) $(SHARED_ENGINE_LIBS) -lm $(LIBS)
 	$(AM_V_CCLD)rm -f tests/bench/splane-static; if test -n '$(STATIC_ENGINE_LIBS)'; then \

@@ -4,9 +4,13 @@
 
 #include "io/result.h"
 #include "io/fsutil.h"
+#include "io/numfmt.h"
 
 #include <errno.h>
 #include <math.h>
+#ifdef SPLANE_HAVE_PTHREAD
+#include <pthread.h>
+#endif
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -189,6 +193,8 @@ void res_free(struct res *r)
         free(r->t->rest_key);
         free(r->t->note_label);
         res_spool_unref(r->t->spool);
+        free(r->t->rset);
+        free(r->t->rcols);
         free(r->t);
     }
     free(r->c);
@@ -1403,7 +1409,8 @@ static void chunk_flush(struct chunk *ch, int force)
     ch->sb->s[0] = 0;
 }
 
-static int spool_rows_csv(struct res_spool *s, const int *ord, int ncol, struct chunk *ch);
+static int spool_rows_csv(struct res_spool *s, const struct res_table *t, const int *ord,
+                          struct chunk *ch);
 
 /* res_csv_table into ch. */
 static void csv_table_to(const struct res *tab, struct chunk *ch)
@@ -1428,7 +1435,7 @@ static void csv_table_to(const struct res *tab, struct chunk *ch)
     }
     sb_printf(sb, "\n");
     if (t->spool) {
-        if (spool_rows_csv(t->spool, ord, t->ncol, ch))
+        if (spool_rows_csv(t->spool, t, ord, ch))
             ch->bad = 1;
         free(ord);
         return;
@@ -1706,6 +1713,55 @@ int res_table_spool(struct res *tab, struct res_spool *s)
     return 0;
 }
 
+void res_root_pairs(const double *row, int lead, int nroot, const int *set,
+                    unsigned char *later)
+{
+    unsigned char paired[RES_MAX_ROOTS];
+    memset(later, 0, (size_t)nroot);
+    if (nroot > RES_MAX_ROOTS)
+        return; /* beyond the limit: no pairs */
+    memset(paired, 0, (size_t)nroot);
+    for (int r = 0; r < nroot; r++) {
+        double re = row[lead + 4 * r], im = row[lead + 4 * r + 1];
+        if (paired[r] || im == 0 || isnan(im))
+            continue;
+        for (int q = r + 1; q < nroot; q++)
+            if (!paired[q] && set[q] == set[r] && row[lead + 4 * q] == re &&
+                row[lead + 4 * q + 1] == -im) {
+                paired[r] = paired[q] = later[q] = 1;
+                break;
+            }
+    }
+}
+
+int res_table_spool_roots(struct res *tab, struct res_spool *s, int lead, int nroot,
+                          const int *set, const unsigned char *cols)
+{
+    int ncol = lead;
+    for (int r = 0; r < nroot; r++)
+        ncol += cols[r] ? 4 : 0;
+    if (!tab || !s || tab->kind != RES_TABLE || tab->t->nrow || tab->t->spool || lead < 0 ||
+        nroot < 1 || nroot > RES_MAX_ROOTS || tab->t->ncol != ncol ||
+        s->ncol != lead + 4 * nroot) {
+        if (tab)
+            tab->failed = 1;
+        return -1;
+    }
+    struct res_table *t = tab->t;
+    if (!(t->rset = malloc(sizeof *t->rset * (size_t)nroot)) ||
+        !(t->rcols = malloc((size_t)nroot))) {
+        tab->failed = 1;
+        return -1;
+    }
+    memcpy(t->rset, set, sizeof *t->rset * (size_t)nroot);
+    memcpy(t->rcols, cols, (size_t)nroot);
+    t->rlead = lead;
+    t->nroot = nroot;
+    t->spool = s;
+    s->refs++;
+    return 0;
+}
+
 int res_streams(const struct res *r)
 {
     if (!r)
@@ -1721,28 +1777,144 @@ int res_streams(const struct res *r)
     return 0;
 }
 
-/* The CSV rows of spool s (columns in the order ord) into ch. 0, or -1. */
-static int spool_rows_csv(struct res_spool *s, const int *ord, int ncol, struct chunk *ch)
+/* A spooled number as CSV: the shortest text that reads back as the same double
+ * (io/numfmt.h), empty for NAN; after a comma unless first. Into p; returns the end. */
+static char *spool_num(char *p, double x, int first)
+{
+    if (!first)
+        *p++ = ',';
+    if (isfinite(x))
+        p += numfmt_shortest(p, x);
+    return p;
+}
+
+/* Rows from..to-1 of the block in s->buf (nb rows) as CSV text into out: columns in the
+ * order ord, or for a spool of roots t's lead columns, then each root with columns once a
+ * pair (res_root_pairs). row and line: room for one row's numbers and text. */
+struct csv_rows {
+    struct res_spool *s;
+    const struct res_table *t;
+    const int *ord;
+    int nb, from, to;
+    double *row;
+    char *line;
+    struct strbuf out;
+};
+
+static void csv_rows(struct csv_rows *w)
+{
+    const struct res_spool *s = w->s;
+    const struct res_table *t = w->t;
+    unsigned char later[RES_MAX_ROOTS];
+    w->out.len = 0;
+    for (int i = w->from; i < w->to; i++) {
+        char *p = w->line;
+        if (!t->nroot) {
+            for (int jj = 0; jj < t->ncol; jj++)
+                p = spool_num(p, s->buf[(size_t)w->ord[jj] * w->nb + i], jj == 0);
+        } else {
+            double *row = w->row;
+            for (int j = 0; j < s->ncol; j++)
+                row[j] = s->buf[(size_t)j * w->nb + i];
+            res_root_pairs(row, t->rlead, t->nroot, t->rset, later);
+            for (int j = 0; j < t->rlead; j++)
+                p = spool_num(p, row[j], j == 0);
+            for (int r = 0; r < t->nroot; r++) {
+                if (!t->rcols[r])
+                    continue;
+                const double *x = row + t->rlead + 4 * r;
+                if (later[r]) {
+                    memcpy(p, ",,,,", 4); /* the pair is in its first root's columns */
+                    p += 4;
+                    continue;
+                }
+                if (x[1] == 0 && x[3] == fabs(x[0]) && isfinite(x[0])) {
+                    /* a real root: wn is |re|, written again from re's text */
+                    char *re = p + (p != w->line);
+                    p = spool_num(p, x[0], p == w->line);
+                    const char *mag = re + (*re == '-');
+                    size_t len = (size_t)(p - mag);
+                    memcpy(p, ",0", 2);
+                    p = spool_num(p + 2, x[2], 0);
+                    *p++ = ',';
+                    memmove(p, mag, len);
+                    p += len;
+                    continue;
+                }
+                p = spool_num(p, x[0], p == w->line);
+                p = spool_num(p, fabs(x[1]), 0);
+                p = spool_num(p, x[2], 0);
+                p = spool_num(p, x[3], 0);
+            }
+        }
+        *p++ = '\n';
+        sb_append(&w->out, w->line, (size_t)(p - w->line));
+    }
+}
+
+#ifdef SPLANE_HAVE_PTHREAD
+static void *csv_rows_thread(void *arg)
+{
+    csv_rows(arg);
+    return NULL;
+}
+#endif
+
+/* The CSV rows of spool s (see csv_rows) into ch, block by block; each block's first half
+ * formatted on a second thread when there is one (the text is the same either way). 0, or
+ * -1. */
+static int spool_rows_csv(struct res_spool *s, const struct res_table *t, const int *ord,
+                          struct chunk *ch)
 {
     if (spool_seal(s))
         return -1;
     long nblock = (s->nrow + s->brows - 1) / s->brows;
-    for (long b = 0; b < nblock && !ch->bad; b++) {
+    /* each part: a row, and its text at most (every number NUMFMT_MAX and its comma) */
+    struct csv_rows part[2];
+    memset(part, 0, sizeof part);
+    int bad = 0;
+    for (int q = 0; q < 2; q++) {
+        part[q].s = s;
+        part[q].t = t;
+        part[q].ord = ord;
+        part[q].row = malloc(sizeof(double) * (size_t)s->ncol);
+        part[q].line = malloc((size_t)s->ncol * (NUMFMT_MAX + 1) + 2);
+        bad |= !part[q].row || !part[q].line;
+    }
+    for (long b = 0; b < nblock && !ch->bad && !bad; b++) {
         int nb;
         off_t off = spool_block(s, b, &nb);
         if (spool_read(s, off, s->buf, (size_t)nb * (size_t)s->ncol))
-            return -1;
-        for (int i = 0; i < nb; i++) {
-            for (int jj = 0; jj < ncol; jj++) {
-                if (jj)
-                    sb_append(ch->sb, ",", 1);
-                csv_num(ch->sb, s->buf[(size_t)ord[jj] * nb + i]);
-            }
-            sb_append(ch->sb, "\n", 1);
-            chunk_flush(ch, 0);
+            break;
+        int half = nb >= 256 ? nb / 2 : 0, threaded = 0;
+        part[0].nb = part[1].nb = nb;
+        part[0].from = 0;
+        part[0].to = part[1].from = half;
+        part[1].to = nb;
+#ifdef SPLANE_HAVE_PTHREAD
+        pthread_t th;
+        threaded = half > 0 && pthread_create(&th, NULL, csv_rows_thread, &part[0]) == 0;
+#endif
+        if (!threaded)
+            csv_rows(&part[0]);
+        csv_rows(&part[1]);
+#ifdef SPLANE_HAVE_PTHREAD
+        if (threaded)
+            pthread_join(th, NULL);
+#endif
+        for (int q = 0; q < 2; q++) {
+            bad |= part[q].out.oom;
+            if (part[q].out.len)
+                sb_append(ch->sb, part[q].out.s, part[q].out.len);
         }
+        chunk_flush(ch, 0);
     }
-    return ch->bad ? -1 : 0;
+    for (int q = 0; q < 2; q++) {
+        free(part[q].row);
+        free(part[q].line);
+        sb_free(&part[q].out);
+    }
+    return bad || ch->bad || s->err ? -1 : 0;
 }
 
 /* x as jansson writes a real with JSON_REAL_PRECISION(10) (its dtostr): "%.10g", ".0"
