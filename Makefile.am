@@ -26,7 +26,7 @@ libsplane_a_SOURCES = \
 	src/io/out.c src/io/out.h \
 	src/io/result.c src/io/result.h \
 	src/cmd/session.c src/cmd/session.h \
-	src/cmd/cmd.c src/cmd/cmd.h src/cmd/handlers.h \
+	src/cmd/args.c src/cmd/args.h src/cmd/cmd.c src/cmd/cmd.h src/cmd/handlers.h \
 	src/cmd/cmd_vehicle.c src/cmd/cmd_analysis.c src/cmd/cmd_misc.c \
 	src/cmd/script.c src/cmd/script.h \
 	src/cmd/cmd_plot.c src/cmd/cmd_tf.c src/cmd/cmd_assert.c src/cmd/cmd_edit.c src/cmd/cmd_save.c \

@@ -11,6 +11,7 @@
 #include "core/err.h"
 #include "core/interrupt.h"
 #include "core/params.h"
+#include "core/analysis.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -68,16 +69,20 @@ int cmd_is_named(const struct cmd_desc *d, const char *word)
     return 0;
 }
 
-const struct cmd_desc *cmd_find(const char *word, char **err)
+/* The descriptor of table (NULL-ended) called word: exact name, alias or unique prefix; or
+ * NULL with *err: "ambiguous NOUN: x, could be: a, b", "unknown NOUN 'x'; did you mean
+ * 'y'?" for a near miss, else "unknown NOUN 'x'" and tail. */
+static const struct cmd_desc *find_in(const struct cmd_desc *const *table, const char *word,
+                                      const char *noun, const char *tail, char **err)
 {
     const struct cmd_desc *hit = NULL;
     int nhit = 0;
-    for (const struct cmd_desc *const *d = cmd_commands; *d; d++)
+    for (const struct cmd_desc *const *d = table; *d; d++)
         if (cmd_is_named(*d, word))
             return *d;
     size_t n = strlen(word);
     char cands[512] = "";
-    for (const struct cmd_desc *const *d = cmd_commands; *d; d++) {
+    for (const struct cmd_desc *const *d = table; *d; d++) {
         if (n > 0 && strncmp((*d)->name, word, n) == 0) {
             hit = *d;
             nhit++;
@@ -91,13 +96,13 @@ const struct cmd_desc *cmd_find(const char *word, char **err)
     if (nhit == 1)
         return hit;
     if (nhit > 1) {
-        err_set(err, "ambiguous command: %s, could be: %s", word, cands);
+        err_set(err, "ambiguous %s: %s, could be: %s", noun, word, cands);
         return NULL;
     }
     /* a near miss (edit distance <= 2, less than the word itself) gets a suggestion */
     const char *best = NULL;
     int bd = 3;
-    for (const struct cmd_desc *const *d = cmd_commands; *d; d++) {
+    for (const struct cmd_desc *const *d = table; *d; d++) {
         int k = param_distance((*d)->name, word);
         if (k < bd && k < (int)strlen((*d)->name) && k < (int)n) {
             bd = k;
@@ -105,10 +110,97 @@ const struct cmd_desc *cmd_find(const char *word, char **err)
         }
     }
     if (best)
-        err_set(err, "unknown command '%s'; did you mean '%s'?", word, best);
+        err_set(err, "unknown %s '%s'; did you mean '%s'?", noun, word, best);
     else
-        err_set(err, "unknown command '%s' (try 'help')", word);
+        err_set(err, "unknown %s '%s'%s", noun, word, tail);
     return NULL;
+}
+
+const struct cmd_desc *cmd_find(const char *word, char **err)
+{
+    return find_in(cmd_commands, word, "command", " (try 'help')", err);
+}
+
+const struct cmd_desc *cmd_find_sub(const struct cmd_desc *d, const char *word, char **err)
+{
+    static const struct cmd_desc *const none[] = {NULL};
+    return find_in(d->subs ? d->subs : none, word, d->sub_noun ? d->sub_noun : "sub-command",
+                   "", err);
+}
+
+/* The words w[1..n-1] after command d's name parsed by its template into *a, and its
+ * sub-command (*sub, NULL for none): 0, or -1 with *err allocated (what is wrong and the
+ * usage). A descriptor not converted yet (its own usage) gets only its count checked and
+ * a->n = -1: its handler reads argv. */
+static int parse_words(const struct session *s, const struct cmd_desc *d, int n, char **w,
+                       const struct cmd_desc **sub, struct cmd_args *a, char **err)
+{
+    char usage[CMD_USAGE_MAX];
+    *sub = NULL;
+    if (d->usage) { /* compatibility: the handler walks argv */
+        a->n = -1;
+        if (n - 1 < d->min_args || (d->max_args >= 0 && n - 1 > d->max_args)) {
+            err_set(err, "%s (usage: %s)",
+                    n - 1 < d->min_args ? "missing argument" : "too many arguments", d->usage);
+            return -1;
+        }
+        return 0;
+    }
+    char *words[CMD_MAX_ARGS];
+    for (int i = 1; i < n; i++)
+        words[i - 1] = w[i];
+    char tplbuf[CMD_TEMPLATE_MAX];
+    const char *tpl = d->args;
+    if (d->subs) {
+        /* the command's own words (its flags), then the sub-command's name */
+        int i = 0;
+        struct cmd_form f;
+        for (;;) {
+            int own = 0;
+            for (int k = 0; i < n - 1 && !own && cmd_form_parse(d->args, k, &f, NULL) > 0; k++)
+                for (int t = 0; t < f.ntok && !own; t++)
+                    own = !f.tok[t].kind && (strcmp(f.tok[t].text, words[i]) == 0 ||
+                                             (strcmp(f.tok[t].text, "-f") == 0 &&
+                                              strcmp(words[i], "--force") == 0));
+            if (!own)
+                break;
+            i++;
+        }
+        if (i >= n - 1) {
+            err_set(err, "missing argument (usage: %s)", cmd_usage(d, NULL, usage, sizeof usage));
+            return -1;
+        }
+        char *serr = NULL;
+        *sub = cmd_find_sub(d, words[i], &serr);
+        if (!*sub) {
+            err_set(err, "%s (usage: %s)", serr, cmd_usage(d, NULL, usage, sizeof usage));
+            free(serr);
+            return -1;
+        }
+        words[i] = (char *)(*sub)->name;
+        struct cmd_desc one = *d;
+        const struct cmd_desc *const only[] = {*sub, NULL};
+        one.subs = only;
+        tpl = cmd_template(&one, tplbuf, sizeof tplbuf);
+    }
+    char *perr = NULL;
+    if (cmd_args_parse(tpl, s, n - 1, words, a, &perr)) {
+        err_set(err, "%s (usage: %s)", perr, cmd_usage(d, *sub, usage, sizeof usage));
+        free(perr);
+        return -1;
+    }
+    return 0;
+}
+
+/* Marks the session as having named a linearized model when a word names one the
+ * analysis has (core/analysis.h: an->linear), so that edits' reports follow them. */
+static void note_linear(struct session *s, int n, char **w)
+{
+    for (int i = 1; i < n; i++) {
+        int k = analysis_find(s->an, w[i]);
+        if (k >= 0 && s->an->linear[k])
+            s->lin_named = 1;
+    }
 }
 
 void cmd_free_words(char **words, int n)
@@ -231,20 +323,25 @@ int cmd_run_result(struct cmd_ctx *c, int n, char **w, struct res **result)
         free(err);
         return -1;
     }
-    if (n - 1 < d->min_args || (d->max_args >= 0 && n - 1 > d->max_args))
-        return cmd_fail(c, "%s: %s (usage: %s)", d->name,
-                        n - 1 < d->min_args ? "missing argument" : "too many arguments",
-                        d->usage);
-    if (!(d->flags & CMD_RESULT)) /* refused before it runs: it could change the session */
+    struct cmd_args a;
+    const struct cmd_desc *sd;
+    if (parse_words(c->s, d, n, w, &sd, &a, &err)) {
+        cmd_fail(c, "%s: %s", d->name, err);
+        free(err);
+        return -1;
+    }
+    unsigned flags = d->flags | (sd ? sd->flags : 0);
+    if (!(flags & CMD_RESULT)) /* refused before it runs: it could change the session */
         return cmd_fail(c, "'%s' has no result to export (eig, modes, compare, tf, assert, sim do)",
                         d->name);
-    if ((d->flags & CMD_NEEDS_VEHICLE) && !c->s->veh)
+    if ((flags & CMD_NEEDS_VEHICLE) && !c->s->veh)
         return cmd_fail(c, "no vehicle loaded (use 'load FILE')");
     struct out quiet; /* a command that prints instead of building a result prints nothing */
     struct out_buffer qb;
     out_init_buffer(&quiet, &qb, 0);
-    struct cmd_ctx sub = {.s = c->s, .argc = n - 1, .argv = w + 1, .o = &quiet};
-    int rc = d->run(&sub);
+    struct cmd_ctx sub = {.s = c->s, .args = a.n >= 0 ? &a : NULL, .sub = sd, .argc = n - 1,
+                          .argv = w + 1, .o = &quiet};
+    int rc = (sd ? sd : d)->run(&sub);
     out_buffer_free(&qb);
     if (rc == 0 && !sub.result)
         cmd_fail(&sub, "'%s' has no result to export (eig, modes, compare, tf, assert, sim do)",
@@ -305,11 +402,6 @@ int cmd_result_ready(struct cmd_ctx *c)
     if (!c->ready)
         return cmd_fail(c, "out of memory");
     return 0;
-}
-
-json_t *cmd_jnum(double x)
-{
-    return isfinite(x) ? json_real(x) : json_null();
 }
 
 /* Reports a failure on stderr as "where: [cause: | cmd: ]msg"; in JSON mode also as one
@@ -374,42 +466,42 @@ static int exec_words(struct session *s, int n, char **w, const char *where, str
         free(err);
         return 1;
     }
-    struct cmd_ctx c = {.s = s, .argc = n - 1, .argv = w + 1, .o = o, .cmd = d};
-    if (n - 1 < d->min_args || (d->max_args >= 0 && n - 1 > d->max_args)) {
-        const char *what = n - 1 < d->min_args ? "missing argument" : "too many arguments";
-        char msg[512];
-        snprintf(msg, sizeof msg, "%s (usage: %s)", what, d->usage);
-        report(o, d->name, where, NULL, msg, NULL);
+    struct cmd_args args;
+    const struct cmd_desc *sd;
+    if (parse_words(s, d, n, w, &sd, &args, &err)) {
+        report(o, d->name, where, NULL, err, NULL);
+        free(err);
         return 1;
     }
+    struct cmd_ctx c = {.s = s, .args = args.n >= 0 ? &args : NULL, .sub = sd, .argc = n - 1,
+                        .argv = w + 1, .o = o, .cmd = d};
+    unsigned flags = d->flags | (sd ? sd->flags : 0);
     /* the one check of a vehicle, from the descriptor (a session option needs none) */
-    if ((d->flags & CMD_NEEDS_VEHICLE) && !s->veh &&
-        !((d->flags & CMD_OPTIONS) && n > 1 && cmd_option_named(w[1]))) {
+    if ((flags & CMD_NEEDS_VEHICLE) && !s->veh &&
+        !((flags & CMD_OPTIONS) && n > 1 && cmd_option_named(w[1]))) {
         report(o, d->name, where, NULL, "no vehicle loaded (use 'load FILE')", NULL);
         return 1;
     }
     /* the linearized models an edit left to be built on first use (core/analysis.h
      * analysis_build_lazy): every command but the edits may read them (models lists them,
-     * a name finds them), unless it finds them by name only (CMD_LIN_BY_NAME); an edit
-     * follows them in its report once one was named */
-    if (s->veh && !(d->flags & CMD_EDITS)) {
-        for (int i = 1; i < n; i++)
-            if (strcmp(w[i], "full12") == 0 || strcmp(w[i], "lon6") == 0 ||
-                strcmp(w[i], "lat6") == 0)
-                s->lin_named = 1;
+     * a name finds them), unless it finds them by name only (CMD_LIN_BY_NAME: through
+     * cmd_need_model, which builds them); an edit follows them in its report once one was
+     * named */
+    if (s->veh && !(flags & CMD_EDITS)) {
         char *lerr = NULL;
-        if (!(d->flags & CMD_LIN_BY_NAME) && session_lin_ready(s, &lerr)) {
+        if (!(flags & CMD_LIN_BY_NAME) && session_lin_ready(s, &lerr)) {
             report(o, d->name, where, NULL, lerr, NULL);
             free(lerr);
             return 1;
         }
+        note_linear(s, n, w);
     }
     o->oom = 0;
-    int rc = d->run(&c);
+    int rc = (sd ? sd : d)->run(&c);
     if (rc == 0 && o->json && !c.result && !c.ready && !(c.result = res_rec()))
         rc = cmd_fail(&c, "out of memory"); /* a command with no result: {"cmd": NAME} */
     char *jerr = NULL;
-    if (rc == 0 && s->record && !(d->flags & CMD_NOJOURNAL)) {
+    if (rc == 0 && s->record && !(flags & CMD_NOJOURNAL)) {
         /* the journal gets the command's full name and its words */
         char *jw[CMD_MAX_ARGS];
         jw[0] = (char *)d->name;

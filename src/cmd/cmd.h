@@ -5,6 +5,7 @@
 
 #include <jansson.h>
 
+#include "cmd/args.h"
 #include "cmd/session.h"
 #include "io/out.h"
 #include "io/result.h"
@@ -18,7 +19,11 @@
 /* What a handler gets and fills. */
 struct cmd_ctx {
     struct session *s;   /* the session */
-    int argc;            /* words after the command name */
+    const struct cmd_args *args; /* the words parsed by the template (args.h: args_str,
+                          * args_has...); NULL for a handler that still reads argv */
+    const struct cmd_desc *sub; /* the sub-command running (show model), or NULL */
+    int argc;            /* words after the command name: only for the handlers not
+                          * converted to args yet (those with a hand-written usage) */
     char **argv;
     struct out *o;       /* text output (text mode) */
     struct res *result;  /* a converted handler's result (any mode; NULL: none), which the
@@ -56,24 +61,39 @@ enum cmd_flag {
 };
 
 /* One command. Each src/cmd/cmd_*.c defines the descriptors of its commands; cmd.c lists
- * them in cmd_commands. args is the argument template completion and the example checks
+ * them in cmd_commands. args is the argument template the executor parses the words by
+ * (args.h; the handler reads c->args by name), and completion, usage, help and the docs
  * read: forms separated by " | "; in a form, words are literals (lower case or signs),
  * choices (a|b), or kinds in upper case (MODEL, FULLMODEL, PARAM, STATE, OUTPUT, INPUT,
  * MODE, QUANTITY, OP, OPTION, FILE, COMMAND, VALUE, ...; complete.c lists them), with
  * "=VALUE" (STATE=VALUE), ",..." (a comma list in one word) or "..." (repeated); [ ]
- * makes words optional, and a run of optional groups may come in any order. */
+ * makes words optional, and a run of optional groups may come in any order. A [ ] group
+ * that starts with a keyword ([tmax T]) binds its value to the keyword.
+ *
+ * A command with sub-commands (subs: show derivatives|model|vehicle) has a descriptor for
+ * each: the first word after the command's own words (args, e.g. a flag) picks one by its
+ * name, alias or unique prefix, and the words after it are parsed by its template; its
+ * run() handles it (the command's run() is not called) and its flags add to the
+ * command's.
+ *
+ * The usage is generated from the template (args.h cmd_usage). Compatibility, until every
+ * handler is converted: a descriptor with a hand-written usage is not parsed; the executor
+ * checks only min_args and max_args, and its handler reads c->argc and c->argv. */
 struct cmd_desc {
     const char *name;             /* full name */
     const char *const *aliases;   /* other names, NULL-ended, or NULL */
-    int min_args;                 /* fewest arguments */
-    int max_args;                 /* most arguments (-1: any) */
+    int min_args;                 /* not converted: fewest arguments */
+    int max_args;                 /* not converted: most arguments (-1: any) */
     const char *args;             /* argument template (above) */
-    const char *usage;            /* "eig MODEL", as errors and help show it */
+    const char *usage;            /* not converted: its hand-written usage; NULL for one
+                                   * parsed by its template */
     const char *summary;          /* one sentence */
     const char *help;             /* the longer explanation, lines separated by '\n' */
     const char *const *examples;  /* example command lines, NULL-ended (at least one) */
     int (*run)(struct cmd_ctx *c); /* 0 ok; -1 failed with c->err set */
     unsigned flags;               /* enum cmd_flag */
+    const struct cmd_desc *const *subs; /* sub-commands, NULL-ended, or NULL */
+    const char *sub_noun;         /* what a sub-command is called in errors ("item") */
 };
 
 /* Every command, in the order help lists them, NULL-ended. */
@@ -86,6 +106,10 @@ const struct cmd_desc *cmd_find(const char *word, char **err);
 
 /* Whether word is d's name or one of its aliases. */
 int cmd_is_named(const struct cmd_desc *d, const char *word);
+
+/* The sub-command of d called word (exact name, alias or unique prefix), or NULL with *err
+ * allocated (unknown, with "did you mean" for a near miss, or ambiguous). */
+const struct cmd_desc *cmd_find_sub(const struct cmd_desc *d, const char *word, char **err);
 
 /* Records a failure in c (printf-style message); returns -1. */
 int cmd_fail(struct cmd_ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -118,9 +142,6 @@ char *cmd_outpath(const struct session *s, const char *file);
 /* JSON string of s, always valid UTF-8: bytes that are not UTF-8 become U+FFFD (text from
  * files and command lines may be in any encoding). null for NULL; NULL when out of memory. */
 json_t *cmd_jstr(const char *s);
-
-/* JSON number, or null for NAN and infinities. */
-json_t *cmd_jnum(double x);
 
 /* Runs the command words w[0..n-1] for export (no journal, nothing printed): its result,
  * taken over by the caller (*result), or -1 with c->err set as the command left it.

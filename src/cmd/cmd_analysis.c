@@ -16,16 +16,20 @@ int cmd_need_model(struct cmd_ctx *c, const char *name)
     if (!s->veh) /* not reached: commands that name models have CMD_NEEDS_VEHICLE */
         return cmd_fail(c, "%s needs a vehicle loaded", c->cmd ? c->cmd->name : "this command");
     int k = analysis_find(s->an, name);
-    if (k >= 0)
+    if (k >= 0) {
+        c->s->lin_named |= s->an->linear[k]; /* edits' reports follow it from now on */
         return k;
+    }
     char *err = NULL;
     if (session_lin_ready(s, &err)) { /* the linearized models, when an edit left them */
         cmd_fail(c, "%s", err);
         free(err);
         return -1;
     }
-    if ((k = analysis_find(s->an, name)) >= 0)
+    if ((k = analysis_find(s->an, name)) >= 0) {
+        c->s->lin_named |= s->an->linear[k];
         return k;
+    }
     const char *why = analysis_why_missing(s->an, name);
     if (why)
         return cmd_fail(c, "model '%s' is not available for %s: %s", name, s->veh->name, why);

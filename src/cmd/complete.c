@@ -5,6 +5,7 @@
 #include "config.h"
 
 #include "cmd/complete.h"
+#include "cmd/args.h"
 #include "cmd/cmd.h"
 #include "cmd/handlers.h"
 #include "cmd/options.h"
@@ -414,7 +415,7 @@ static const struct kind kinds[] = {
     {NULL, NULL, NULL, 0},
 };
 
-#define FORM_MAX 32 /* words in one form of a template */
+#define FORM_MAX CMD_FORM_MAX /* words in one form of a template */
 
 /* One form of a template, parsed: its tokens grouped in items (a word, or a [ ] group). */
 struct form {
@@ -438,101 +439,68 @@ static const struct kind *kind_find(const char *name)
     return NULL;
 }
 
-/* Parses form k (0-based) of tpl into f. Returns 1, 0 past the last form, or -1 with *err
- * for a template that is not well formed or names an unknown kind. */
+/* Parses form k (0-based) of tpl into f (args.h cmd_form_parse), its kinds looked up.
+ * Returns 1, 0 past the last form, or -1 with *err for a template that is not well formed
+ * or names an unknown kind. */
 static int form_parse(const char *tpl, int k, struct form *f, char **err)
 {
+    struct cmd_form cf;
     memset(f, 0, sizeof *f);
-    const char *p = tpl;
-    for (int i = 0; i < k; i++) {
-        p = strstr(p, " | ");
-        if (!p)
-            return 0;
-        p += 3;
+    int rc = cmd_form_parse(tpl, k, &cf, err);
+    if (rc <= 0)
+        return rc;
+    f->ntok = cf.ntok;
+    f->nitem = cf.nitem;
+    for (int i = 0; i < cf.ntok; i++) {
+        f->tok[i] = cf.tok[i];
+        if (!cf.tok[i].kind)
+            continue;
+        f->kind[i] = kind_find(cf.tok[i].text);
+        if (!f->kind[i]) {
+            if (err)
+                err_set(err, "unknown argument kind '%s'", cf.tok[i].text);
+            return -1;
+        }
+        f->tok[i].kind = f->kind[i]->name;
     }
-    const char *end = strstr(p, " | ");
-    if (!end)
-        end = p + strlen(p);
-    int inopt = 0, prev_opt = 0;
-    while (p < end) {
-        while (p < end && *p == ' ')
-            p++;
-        if (p >= end)
-            break;
-        int open = *p == '[';
-        if (open) {
-            if (inopt)
-                goto bad;
-            inopt = 1;
-            p++;
-        }
-        size_t n = 0;
-        while (p + n < end && p[n] != ' ' && p[n] != ']')
-            n++;
-        int close = p + n < end && p[n] == ']';
-        if (n == 0 || n >= sizeof f->tok[0].text || f->ntok >= FORM_MAX ||
-            (close && !inopt))
-            goto bad;
-        struct cmd_argtok *t = &f->tok[f->ntok];
-        snprintf(t->text, sizeof t->text, "%.*s", (int)n, p);
-        size_t l = strlen(t->text);
-        if (l > 3 && strcmp(t->text + l - 3, "...") == 0) {
-            t->text[l -= 3] = 0;
-            t->rep = 1;
-            if (l > 1 && t->text[l - 1] == ',') {
-                t->text[--l] = 0;
-                t->list = 1, t->rep = 0;
-            }
-        }
-        char *eq = strchr(t->text, '=');
-        if (eq && eq != t->text && eq[1] >= 'A' && eq[1] <= 'Z') {
-            *eq = 0;
-            t->eq = 1;
-        }
-        t->opt = inopt;
-        if (t->text[0] >= 'A' && t->text[0] <= 'Z') {
-            f->kind[f->ntok] = kind_find(t->text);
-            if (!f->kind[f->ntok]) {
-                if (err)
-                    err_set(err, "unknown argument kind '%s'", t->text);
-                return -1;
-            }
-            t->kind = f->kind[f->ntok]->name;
-        }
-        /* a token opens an item unless it continues a [ ] group */
-        if (!inopt || open) {
-            int it = f->nitem++;
-            f->item[it].first = f->ntok;
-            f->item[it].opt = inopt;
-            f->item[it].rs = inopt ? (prev_opt ? f->item[it - 1].rs : it) : -1;
-        }
-        f->item[f->nitem - 1].ntok++;
-        f->item[f->nitem - 1].rep = t->rep && f->item[f->nitem - 1].ntok == 1;
-        f->ntok++;
-        p += n;
-        prev_opt = f->item[f->nitem - 1].opt;
-        if (close) {
-            inopt = 0;
-            p++;
-        }
+    for (int i = 0; i < cf.nitem; i++) {
+        f->item[i].first = cf.item[i].first;
+        f->item[i].ntok = cf.item[i].ntok;
+        f->item[i].opt = cf.item[i].opt;
+        f->item[i].rep = cf.item[i].rep;
+        f->item[i].rs = cf.item[i].rs;
+        f->item[i].re = cf.item[i].re;
     }
-    if (inopt)
-        goto bad;
-    for (int i = f->nitem - 1; i >= 0; i--)
-        if (f->item[i].opt)
-            f->item[i].re = i + 1 < f->nitem && f->item[i + 1].opt ? f->item[i + 1].re : i;
     return 1;
-bad:
-    if (err)
-        err_set(err, "malformed argument template '%s'", tpl);
-    return -1;
+}
+
+int cmd_kind_fits(const struct session *s, const char *kind, int eq, const char *w,
+                  struct cmd_kctx *x)
+{
+    const struct kind *k = kind_find(kind);
+    struct actx ax = {x->model, x->option};
+    if (!k || (k->valid && !k->valid(s, &ax, w, eq)))
+        return 0;
+    if (k->names == 'm')
+        x->model = s->veh ? analysis_find(s->an, w) : -1;
+    if (k->names == 'o') {
+        const struct cmd_option *o = cmd_option_find(w);
+        x->option = o ? (int)(o - cmd_options) : -1;
+    }
+    return 1;
+}
+
+int cmd_kind_known(const char *kind)
+{
+    return kind_find(kind) != NULL;
 }
 
 int cmd_args_form(const struct cmd_desc *d, int k, struct cmd_argtok *t, int max, int *n,
                   char **err)
 {
     struct form f;
-    int rc = form_parse(d->args ? d->args : "", k, &f, err);
+    char tpl[CMD_TEMPLATE_MAX];
+    int rc = form_parse(cmd_template(d, tpl, sizeof tpl), k, &f, err);
     *n = 0;
     if (rc <= 0)
         return rc;
@@ -657,7 +625,9 @@ int cmd_args_match(const struct session *s, const struct cmd_desc *d, int argc,
     if (!ns)
         return 0;
     int ok = 0;
-    for (int k = 0; !ok && form_parse(d->args ? d->args : "", k, &f, NULL) > 0; k++) {
+    char tpl[CMD_TEMPLATE_MAX];
+    cmd_template(d, tpl, sizeof tpl);
+    for (int k = 0; !ok && form_parse(tpl, k, &f, NULL) > 0; k++) {
         walk(&f, s, argv, argc, ns);
         for (int i = 0; i < ns->n; i++)
             ok |= ns->v[i].item == f.nitem;
@@ -674,7 +644,9 @@ static void complete_args(struct cands *c, const struct session *s, const struct
     struct nset *ns = malloc(sizeof *ns);
     if (!ns)
         return;
-    for (int k = 0; form_parse(d->args ? d->args : "", k, &f, NULL) > 0; k++) {
+    char tpl[CMD_TEMPLATE_MAX];
+    cmd_template(d, tpl, sizeof tpl);
+    for (int k = 0; form_parse(tpl, k, &f, NULL) > 0; k++) {
         walk(&f, s, w, n, ns);
         for (int i = 0; i < ns->n; i++) {
             if (ns->v[i].item >= f.nitem)

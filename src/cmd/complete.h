@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "cmd/args.h"
 #include "cmd/session.h"
 
 /* Candidates for the word that ends at point in line, sorted and unique, as a
@@ -16,16 +17,21 @@ void cmd_complete_free(char **c);
 
 struct cmd_desc;
 
-/* One word of an argument template (cmd.h): literal text or choices "a|b" (kind NULL), or
- * a kind (text is its name). */
-struct cmd_argtok {
-    char text[48];    /* the word without [ ], "...", ",..." or "=VALUE" */
-    const char *kind; /* the kind's name, or NULL */
-    int eq;           /* STATE=VALUE: the word is NAME=VALUE */
-    int list;         /* MODEL,...: a comma list in one word */
-    int rep;          /* X...: one or more words */
-    int opt;          /* inside [ ] */
+/* What the words before a word named, for the kinds that depend on it (a state of the
+ * model named before): an analysis index of a model, a cmd_options index of an option, -1
+ * for none. */
+struct cmd_kctx {
+    int model, option;
 };
+
+/* Whether word w is of kind (a template's kind name: MODEL, STATE, ...) in the session s
+ * after the words that gave x (any word with no vehicle loaded, for kinds of its names;
+ * free kinds such as VALUE take any word); then x says what w named, for the words after. */
+int cmd_kind_fits(const struct session *s, const char *kind, int eq, const char *w,
+                  struct cmd_kctx *x);
+
+/* Whether kind is a kind completion knows. */
+int cmd_kind_known(const char *kind);
 
 /* The words of form k (0-based) of d's template into t (at most max of them, *n of them).
  * Returns 1, 0 past the last form, or -1 with *err (when not NULL) for a malformed template

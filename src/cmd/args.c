@@ -1,0 +1,460 @@
+/* args.c - argument templates (cmd.h): their forms, the usage generated from them, and the
+ * parser that binds a command's words to a form's words (args.h). Which word names what
+ * (a model, a state) is asked of complete.c's kinds; nothing here knows a command. */
+#include "config.h"
+
+#include "cmd/args.h"
+#include "cmd/cmd.h"
+#include "cmd/complete.h"
+#include "core/err.h"
+#include "io/numparse.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int cmd_form_parse(const char *tpl, int k, struct cmd_form *f, char **err)
+{
+    memset(f, 0, sizeof *f);
+    const char *p = tpl ? tpl : "";
+    for (int i = 0; i < k; i++) {
+        p = strstr(p, " | ");
+        if (!p)
+            return 0;
+        p += 3;
+    }
+    const char *end = strstr(p, " | ");
+    if (!end)
+        end = p + strlen(p);
+    int inopt = 0, prev_opt = 0;
+    while (p < end) {
+        while (p < end && *p == ' ')
+            p++;
+        if (p >= end)
+            break;
+        int open = *p == '[';
+        if (open) {
+            if (inopt)
+                goto bad;
+            inopt = 1;
+            p++;
+        }
+        size_t n = 0;
+        while (p + n < end && p[n] != ' ' && p[n] != ']')
+            n++;
+        int close = p + n < end && p[n] == ']';
+        if (n == 0 || n >= sizeof f->tok[0].text || f->ntok >= CMD_FORM_MAX ||
+            (close && !inopt))
+            goto bad;
+        struct cmd_argtok *t = &f->tok[f->ntok];
+        snprintf(t->text, sizeof t->text, "%.*s", (int)n, p);
+        size_t l = strlen(t->text);
+        if (l > 3 && strcmp(t->text + l - 3, "...") == 0) {
+            t->text[l -= 3] = 0;
+            t->rep = 1;
+            if (l > 1 && t->text[l - 1] == ',') {
+                t->text[--l] = 0;
+                t->list = 1, t->rep = 0;
+            }
+        }
+        char *eq = strchr(t->text, '=');
+        if (eq && eq != t->text && eq[1] >= 'A' && eq[1] <= 'Z') {
+            *eq = 0;
+            t->eq = 1;
+        }
+        t->opt = inopt;
+        if (t->text[0] >= 'A' && t->text[0] <= 'Z')
+            t->kind = t->text;
+        /* a token opens an item unless it continues a [ ] group */
+        if (!inopt || open) {
+            int it = f->nitem++;
+            f->item[it].first = f->ntok;
+            f->item[it].opt = inopt;
+            f->item[it].rs = inopt ? (prev_opt ? f->item[it - 1].rs : it) : -1;
+        }
+        f->item[f->nitem - 1].ntok++;
+        f->item[f->nitem - 1].rep = t->rep && f->item[f->nitem - 1].ntok == 1;
+        f->ntok++;
+        p += n;
+        prev_opt = f->item[f->nitem - 1].opt;
+        if (close) {
+            inopt = 0;
+            p++;
+        }
+    }
+    if (inopt)
+        goto bad;
+    for (int i = f->nitem - 1; i >= 0; i--)
+        if (f->item[i].opt)
+            f->item[i].re = i + 1 < f->nitem && f->item[i + 1].opt ? f->item[i + 1].re : i;
+    return 1;
+bad:
+    if (err)
+        err_set(err, "malformed argument template '%s'", tpl);
+    return -1;
+}
+
+/* Appends text to buf (size n, used *len); sets *len past n when it does not fit. */
+static void put(char *buf, size_t n, size_t *len, const char *text)
+{
+    size_t l = strlen(text);
+    if (*len + l < n) {
+        memcpy(buf + *len, text, l + 1);
+        *len += l;
+    } else {
+        *len = n;
+    }
+}
+
+const char *cmd_template(const struct cmd_desc *d, char *buf, size_t n)
+{
+    size_t len = 0;
+    buf[0] = 0;
+    if (!d->subs) {
+        put(buf, n, &len, d->args ? d->args : "");
+        if (len >= n)
+            buf[0] = 0;
+        return buf;
+    }
+    const char *pre = d->args ? d->args : "";
+    for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
+        const char *a = (*sp)->args ? (*sp)->args : "";
+        for (;;) { /* each form of the sub-command: PARENT-WORDS NAME FORM */
+            const char *e = strstr(a, " | ");
+            int fl = (int)(e ? (size_t)(e - a) : strlen(a));
+            char form[CMD_TEMPLATE_MAX];
+            snprintf(form, sizeof form, "%s%s%s%s%s%.*s", len ? " | " : "", pre,
+                     *pre ? " " : "", (*sp)->name, fl ? " " : "", fl, a);
+            put(buf, n, &len, form);
+            if (!e)
+                break;
+            a = e + 3;
+        }
+    }
+    if (len >= n)
+        buf[0] = 0;
+    return buf;
+}
+
+const char *cmd_usage_form(const struct cmd_desc *d, const struct cmd_desc *sub, int k,
+                           char *buf, size_t n)
+{
+    char tpl[CMD_TEMPLATE_MAX];
+    const char *t = d->args ? d->args : "";
+    if (sub) { /* the sub-command's forms after the parent's words and its name */
+        struct cmd_desc one = *d;
+        const struct cmd_desc *const only[] = {sub, NULL};
+        one.subs = only;
+        t = cmd_template(&one, tpl, sizeof tpl);
+    }
+    const char *p = t;
+    for (int i = 0; i < k && p; i++)
+        if ((p = strstr(p, " | ")))
+            p += 3;
+    if (!p)
+        p = "";
+    const char *e = strstr(p, " | ");
+    int fl = (int)(e ? (size_t)(e - p) : strlen(p));
+    snprintf(buf, n, "%s%s%.*s", d->name, fl ? " " : "", fl, p);
+    return buf;
+}
+
+const char *cmd_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char *buf,
+                      size_t n)
+{
+    size_t len = 0;
+    buf[0] = 0;
+    if (d->usage && !sub) { /* a handler not converted yet keeps its own */
+        snprintf(buf, n, "%s", d->usage);
+        return buf;
+    }
+    if (sub || !d->subs) { /* each form after the name */
+        char one[CMD_USAGE_MAX];
+        for (int k = 0;; k++) {
+            struct cmd_form f;
+            char tpl[CMD_TEMPLATE_MAX];
+            const char *t = d->args ? d->args : "";
+            if (sub) {
+                struct cmd_desc o = *d;
+                const struct cmd_desc *const only[] = {sub, NULL};
+                o.subs = only;
+                t = cmd_template(&o, tpl, sizeof tpl);
+            }
+            if (cmd_form_parse(t, k, &f, NULL) <= 0)
+                break;
+            if (k)
+                put(buf, n, &len, " | ");
+            put(buf, n, &len, cmd_usage_form(d, sub, k, one, sizeof one));
+        }
+        if (!len)
+            put(buf, n, &len, d->name);
+        return buf;
+    }
+    /* sub-commands: NAME [ARGS] a|b ARGS when they take the same words, else a ARGS|b ARGS */
+    put(buf, n, &len, d->name);
+    if (d->args && *d->args) {
+        put(buf, n, &len, " ");
+        put(buf, n, &len, d->args);
+    }
+    int same = 1;
+    for (const struct cmd_desc *const *sp = d->subs; *sp && sp[1]; sp++)
+        same &= strcmp((*sp)->args ? (*sp)->args : "", sp[1]->args ? sp[1]->args : "") == 0;
+    put(buf, n, &len, " ");
+    for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
+        if (sp != d->subs)
+            put(buf, n, &len, "|");
+        put(buf, n, &len, (*sp)->name);
+        if (!same && (*sp)->args && *(*sp)->args) {
+            put(buf, n, &len, " ");
+            put(buf, n, &len, (*sp)->args);
+        }
+    }
+    if (same && d->subs[0] && d->subs[0]->args && *d->subs[0]->args) {
+        put(buf, n, &len, " ");
+        put(buf, n, &len, d->subs[0]->args);
+    }
+    return buf;
+}
+
+/* ---- the parser ---------------------------------------------------------------------- */
+
+/* The long spellings of flags: the template says the short one. */
+static const char *const flag_long[][2] = {{"-f", "--force"}, {NULL, NULL}};
+
+/* Whether word w is one of the choices "a|b|c" (or the literal a), a flag also by its long
+ * spelling. */
+static int is_choice(const char *choices, const char *w)
+{
+    size_t n = strlen(w);
+    for (const char *p = choices; *p;) {
+        size_t l = strcspn(p, "|");
+        if (l == n && strncmp(p, w, n) == 0)
+            return 1;
+        for (int i = 0; flag_long[i][0]; i++)
+            if (strlen(flag_long[i][0]) == l && strncmp(p, flag_long[i][0], l) == 0 &&
+                strcmp(w, flag_long[i][1]) == 0)
+                return 1;
+        p += l + (p[l] == '|');
+    }
+    return 0;
+}
+
+/* One parse of the words by one form. */
+struct match {
+    const struct cmd_form *f;
+    const struct session *s;
+    int strict;              /* kinds checked against the session's names */
+    int argc;
+    char *const *argv;
+    struct cmd_args *a;      /* the bindings so far */
+    unsigned char reserved[CMD_ARGS_MAX]; /* word i is a literal of the form */
+    int far, far_what;       /* the furthest word a failure was at; 'm' missing, 'x' too
+                              * many, 'u' unexpected */
+};
+
+/* Notes a failure at word w. */
+static void fail_at(struct match *m, int w, int what)
+{
+    if (w > m->far || (w == m->far && what == 'm')) {
+        m->far = w;
+        m->far_what = what;
+    }
+}
+
+static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cmd_kctx x);
+
+/* The words from w on, before item it (a run's first item when it is optional: any of its
+ * items not in used, in any order, or past the run). */
+static int m_at(struct match *m, int it, int w, unsigned used, struct cmd_kctx x)
+{
+    const struct cmd_form *f = m->f;
+    if (it >= f->nitem) {
+        if (w == m->argc)
+            return 1;
+        fail_at(m, w, 'x');
+        return 0;
+    }
+    if (f->item[it].opt) {
+        int rs = f->item[it].rs, re = f->item[it].re;
+        for (int r = rs; r <= re; r++)
+            if (!(used & (1u << (r - rs))) && w < m->argc &&
+                m_tok(m, r, 0, w, used | (1u << (r - rs)), x))
+                return 1;
+        return m_at(m, re + 1, w, 0, x);
+    }
+    return m_tok(m, it, 0, w, 0, x);
+}
+
+/* Token t of item it at word w, and the rest after it. */
+static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cmd_kctx x)
+{
+    const struct cmd_form *f = m->f;
+    if (t == f->item[it].ntok) /* the item done: the rest of its run, or the next */
+        return f->item[it].opt ? m_at(m, f->item[it].rs, w, used, x)
+                               : m_at(m, it + 1, w, 0, x);
+    if (w >= m->argc) {
+        fail_at(m, w, 'm');
+        return 0;
+    }
+    const struct cmd_argtok *tk = &f->tok[f->item[it].first + t];
+    const char *word = m->argv[w];
+    struct cmd_kctx x2 = x;
+    if (!tk->kind) {
+        if (!is_choice(tk->text, word)) {
+            fail_at(m, w, 'u');
+            return 0;
+        }
+    } else if (m->reserved[w] ||
+               (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2))) {
+        fail_at(m, w, 'u');
+        return 0;
+    }
+    int n0 = m->a->n;
+    /* a keyword opening a group with a value after it is the value's key, not kept */
+    int keyword = !tk->kind && tk->opt && t == 0 && f->item[it].ntok > 1 &&
+                  f->tok[f->item[it].first + 1].kind;
+    if (!keyword) {
+        const char *key = tk->text;
+        if (tk->kind && tk->opt && t > 0 && !f->tok[f->item[it].first].kind)
+            key = f->tok[f->item[it].first].text;
+        const char *val = word;
+        if (!tk->kind && !strchr(tk->text, '|'))
+            val = tk->text; /* a literal as the template spells it (-f for --force) */
+        m->a->v[m->a->n++] = (struct cmd_arg){key, val};
+    }
+    if (tk->rep && m_tok(m, it, t, w + 1, used, x2)) /* more of the same first */
+        return 1;
+    if (m_tok(m, it, t + 1, w + 1, used, x2))
+        return 1;
+    m->a->n = n0;
+    return 0;
+}
+
+/* Whether w looks like an option (-x, --xy), not a number or a file "-". */
+static int optlike(const char *w)
+{
+    return w[0] == '-' && (isalpha((unsigned char)w[1]) ||
+                           (w[1] == '-' && isalpha((unsigned char)w[2])));
+}
+
+int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *const *argv,
+                   struct cmd_args *a, char **err)
+{
+    struct match m = {.s = s, .argc = argc, .argv = argv, .a = a, .f = &a->f, .far = -1};
+    memset(a, 0, sizeof *a);
+    if (argc > CMD_ARGS_MAX) {
+        err_set(err, "too many arguments");
+        return -1;
+    }
+    int minw = -1, maxw = 0;
+    unsigned char known[CMD_ARGS_MAX] = {0}; /* word i is a literal of some form */
+    /* first with the words checked against the session's names, then any word a kind */
+    for (int strict = s ? 1 : 0; strict >= 0; strict--) {
+        m.strict = strict;
+        for (int k = 0; cmd_form_parse(tpl, k, &a->f, NULL) > 0; k++) {
+            struct cmd_form *f = &a->f;
+            int fmin = 0, fmax = 0;
+            for (int i = 0; i < f->ntok; i++) {
+                fmin += !f->tok[i].opt;
+                fmax = fmax < 0 || f->tok[i].rep ? -1 : fmax + 1;
+            }
+            if (minw < 0 || fmin < minw)
+                minw = fmin;
+            if (maxw >= 0)
+                maxw = fmax < 0 ? -1 : fmax > maxw ? fmax : maxw;
+            for (int w = 0; w < argc; w++) {
+                m.reserved[w] = 0;
+                for (int i = 0; i < f->ntok; i++)
+                    if (!f->tok[i].kind && is_choice(f->tok[i].text, argv[w]))
+                        m.reserved[w] = known[w] = 1;
+            }
+            a->n = 0;
+            if (m_at(&m, 0, 0, 0, (struct cmd_kctx){-1, -1})) {
+                a->form = k;
+                return 0;
+            }
+        }
+    }
+    a->n = 0;
+    if (minw < 0)
+        minw = 0;
+    if (argc < minw) {
+        err_set(err, "missing argument");
+        return -1;
+    }
+    if (maxw >= 0 && argc > maxw) {
+        err_set(err, "too many arguments");
+        return -1;
+    }
+    for (int w = 0; w < argc; w++)
+        if (optlike(argv[w]) && !known[w]) {
+            err_set(err, "unknown option '%s'", argv[w]);
+            return -1;
+        }
+    if (m.far_what == 'm')
+        err_set(err, "missing argument");
+    else if (m.far_what == 'x' || m.far < 0 || m.far >= argc)
+        err_set(err, "too many arguments");
+    else
+        err_set(err, "unexpected argument '%s'", argv[m.far]);
+    return -1;
+}
+
+const char *args_nth(const struct cmd_args *a, const char *key, int i)
+{
+    for (int k = 0; k < a->n; k++)
+        if (strcmp(a->v[k].key, key) == 0 && i-- == 0)
+            return a->v[k].val;
+    return NULL;
+}
+
+const char *args_str(const struct cmd_args *a, const char *key)
+{
+    return args_nth(a, key, 0);
+}
+
+int args_has(const struct cmd_args *a, const char *key)
+{
+    return args_nth(a, key, 0) != NULL;
+}
+
+int args_count(const struct cmd_args *a, const char *key)
+{
+    int n = 0;
+    for (int k = 0; k < a->n; k++)
+        n += strcmp(a->v[k].key, key) == 0;
+    return n;
+}
+
+int args_num(const struct cmd_args *a, const char *key, const struct num_rule *r, double *x,
+             char **err)
+{
+    const char *w = args_str(a, key);
+    if (!w)
+        return 0;
+    return numparse(w, r, x, err) ? -1 : 1;
+}
+
+int args_list(const struct cmd_args *a, const char *key, char *buf, size_t n,
+              const char **items, int max)
+{
+    const char *w = args_str(a, key);
+    if (!w)
+        return 0;
+    if (strlen(w) >= n)
+        return -1;
+    strcpy(buf, w);
+    int k = 0;
+    for (char *p = buf;;) {
+        if (k >= max)
+            return -1;
+        items[k++] = p;
+        char *comma = strchr(p, ',');
+        if (!comma)
+            break;
+        *comma = 0;
+        p = comma + 1;
+    }
+    return k;
+}
