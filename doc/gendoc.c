@@ -86,14 +86,20 @@ static void commands(void)
         printf("| `%s` | ", d->name);
         for (const char *const *a = d->aliases; a && *a; a++)
             printf("%s%s", a == d->aliases ? "" : ", ", *a);
+        char usage[CMD_USAGE_MAX];
         printf(" | `");
-        cell(d->usage);
+        cell(cmd_usage(d, NULL, usage, sizeof usage));
         printf("` | %s |\n", d->summary);
     }
     printf("\n## Commands\n");
     for (const struct cmd_desc *const *dp = cmd_commands; *dp; dp++) {
         const struct cmd_desc *d = *dp;
-        printf("\n### %s\n\n`%s`\n\n%s\n\n", d->name, d->usage, d->summary);
+        char usage[CMD_USAGE_MAX];
+        printf("\n### %s\n\n`%s`\n\n%s\n\n", d->name, cmd_usage(d, NULL, usage, sizeof usage),
+               d->summary);
+        for (const struct cmd_desc *const *sp = d->subs; sp && *sp; sp++)
+            printf("- `%s`: %s\n%s", cmd_usage(d, *sp, usage, sizeof usage), (*sp)->summary,
+                   sp[1] ? "" : "\n");
         if (d->help) {
             md_lines(d->help);
             printf("\n");
@@ -332,8 +338,9 @@ static void man(const char *date)
            "; separates commands and # starts a comment.\n");
     for (const struct cmd_desc *const *dp = cmd_commands; *dp; dp++) {
         const struct cmd_desc *d = *dp;
+        char usage[CMD_USAGE_MAX];
         printf(".TP\n.B ");
-        roff(d->usage);
+        roff(cmd_usage(d, NULL, usage, sizeof usage));
         printf("\n");
         roff(d->summary);
         for (const char *const *a = d->aliases; a && *a; a++) {

@@ -8,17 +8,18 @@
 
 int cmd_echo(struct cmd_ctx *c)
 {
+    int n = args_count(c->args, "TEXT");
     size_t len = 1;
-    for (int i = 0; i < c->argc; i++)
-        len += strlen(c->argv[i]) + 1;
+    for (int i = 0; i < n; i++)
+        len += strlen(args_nth(c->args, "TEXT", i)) + 1;
     char *txt = malloc(len);
     if (!txt)
         return cmd_fail(c, "out of memory");
     txt[0] = 0;
-    for (int i = 0; i < c->argc; i++) {
+    for (int i = 0; i < n; i++) {
         if (i)
             strcat(txt, " ");
-        strcat(txt, c->argv[i]);
+        strcat(txt, args_nth(c->args, "TEXT", i));
     }
     /* the text as the title: a line longer than the width wraps with a hanging indent */
     struct res *r = c->result = res_rec();
@@ -39,12 +40,23 @@ static const char *flag_notes(const struct cmd_desc *d)
                      : "";
 }
 
-/* help COMMAND: usage, summary, aliases, the longer help and the examples. */
+/* help COMMAND: usage, summary, aliases, the sub-commands, the longer help and the
+ * examples. */
 static int help_one(struct cmd_ctx *c, const struct cmd_desc *d)
 {
+    char usage[CMD_USAGE_MAX];
+    cmd_usage(d, NULL, usage, sizeof usage);
     struct res *r = c->result = res_rec();
     res_add(r, "command", NULL, RES_F_JSON, res_str(d->name));
-    res_add(r, "usage", NULL, RES_F_JSON, res_str(d->usage));
+    res_add(r, "usage", NULL, RES_F_JSON, res_str(usage));
+    struct res *subs = d->subs ? res_add(r, "subcommands", NULL, RES_F_JSON, res_list()) : NULL;
+    for (const struct cmd_desc *const *sp = d->subs; sp && *sp; sp++) {
+        char su[CMD_USAGE_MAX];
+        struct res *one = res_push(subs, res_rec());
+        res_add(one, "name", NULL, 0, res_str((*sp)->name));
+        res_add(one, "usage", NULL, 0, res_str(cmd_usage(d, *sp, su, sizeof su)));
+        res_add(one, "help", NULL, 0, res_str((*sp)->summary));
+    }
     res_add(r, "help", NULL, RES_F_JSON, res_str(d->summary));
     res_add(r, "details", NULL, RES_F_JSON, res_str(d->help));
     struct res *al = res_add(r, "aliases", NULL, RES_F_JSON, res_list());
@@ -58,10 +70,14 @@ static int help_one(struct cmd_ctx *c, const struct cmd_desc *d)
     /* text: usage, summary and aliases; a blank line and the help (wrapped at the width);
      * a blank line and the examples (records with an empty title make the
      * blank lines) */
-    res_title(r, "usage: %s", d->usage);
+    res_title(r, "usage: %s", usage);
     res_caption(r, "%s", d->summary);
     for (const char *const *a = d->aliases; a && *a; a++)
         res_caption(r, "alias: %s", *a);
+    for (const struct cmd_desc *const *sp = d->subs; sp && *sp; sp++) {
+        char su[CMD_USAGE_MAX];
+        res_caption(r, "  %s: %s", cmd_usage(d, *sp, su, sizeof su), (*sp)->summary);
+    }
     struct res *det = d->help ? res_add(r, "details_text", NULL, RES_F_TEXT, res_rec()) : NULL;
     if (det) {
         res_title(det, "%s", "");
@@ -90,9 +106,10 @@ static int help_one(struct cmd_ctx *c, const struct cmd_desc *d)
 
 int cmd_help(struct cmd_ctx *c)
 {
-    if (c->argc == 1) {
+    const char *name = args_str(c->args, "COMMAND");
+    if (name) {
         char *err = NULL;
-        const struct cmd_desc *d = cmd_find(c->argv[0], &err);
+        const struct cmd_desc *d = cmd_find(name, &err);
         if (!d) {
             cmd_fail(c, "%s", err);
             free(err);
@@ -113,7 +130,8 @@ int cmd_help(struct cmd_ctx *c)
         if (res_row(t) < 0)
             break;
         res_set_str(t, 0, (*d)->name);
-        res_set_str(t, 1, (*d)->usage);
+        char usage[CMD_USAGE_MAX];
+        res_set_str(t, 1, cmd_usage(*d, NULL, usage, sizeof usage));
         res_set_str(t, 2, (*d)->summary);
     }
     res_add(r, "footer", NULL, RES_F_TEXT,
@@ -140,10 +158,7 @@ int cmd_tui(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_echo = {
     .name = "echo",
-    .min_args = 0,
-    .max_args = -1,
     .args = "[TEXT...]",
-    .usage = "echo [TEXT...]",
     .summary = "Print the words given.",
     .help = "The words separated by one space; quotes keep spaces inside a word.",
     .examples = (const char *const[]){"echo done", "echo \"two  spaces\"", NULL},
@@ -153,10 +168,7 @@ const struct cmd_desc cmd_desc_echo = {
 const struct cmd_desc cmd_desc_help = {
     .name = "help",
     .aliases = (const char *const[]){"?", NULL},
-    .min_args = 0,
-    .max_args = 1,
     .args = "[COMMAND]",
-    .usage = "help [COMMAND]",
     .summary = "List the commands, or explain one.",
     .help = "With COMMAND (which may be shortened): its usage, what it does, and examples.",
     .examples = (const char *const[]){"help", "help plot", "help comp", NULL},
@@ -166,7 +178,6 @@ const struct cmd_desc cmd_desc_help = {
 const struct cmd_desc cmd_desc_tui = {
     .name = "tui",
     .args = "",
-    .usage = "tui",
     .summary = "Switch from the prompt to the full screen.",
     .help = "Derivatives, a live comparison and the s-plane on one screen (as 'splane\n"
             "--tui'); only from the interactive prompt.",
@@ -178,7 +189,6 @@ const struct cmd_desc cmd_desc_quit = {
     .name = "quit",
     .aliases = (const char *const[]){"exit", NULL},
     .args = "",
-    .usage = "quit",
     .summary = "Leave splane.",
     .help = "The rest of the line and of the script is not run. At the prompt, unsaved edits\n"
             "are asked about first.",

@@ -99,10 +99,11 @@ START_TEST(templates_parse)
                               "%s: kind %s has no sample in this test", (*d)->name, t[i].kind);
         ck_assert_msg(rc == 0, "%s: %s", (*d)->name, err ? err : "?");
         ck_assert_msg(k >= 1, "%s: no form", (*d)->name);
-        ck_assert_msg((*d)->summary && (*d)->usage && (*d)->help, "%s: text missing",
-                      (*d)->name);
-        ck_assert_msg(strncmp((*d)->usage, (*d)->name, strlen((*d)->name)) == 0,
-                      "%s: usage '%s'", (*d)->name, (*d)->usage);
+        char usage[CMD_USAGE_MAX];
+        cmd_usage(*d, NULL, usage, sizeof usage);
+        ck_assert_msg((*d)->summary && (*d)->help, "%s: text missing", (*d)->name);
+        ck_assert_msg(strncmp(usage, (*d)->name, strlen((*d)->name)) == 0, "%s: usage '%s'",
+                      (*d)->name, usage);
     }
 }
 END_TEST
@@ -210,7 +211,9 @@ START_TEST(help_has_examples)
         char line[256], *t;
         snprintf(line, sizeof line, "help %s", (*d)->name);
         ck_assert_int_eq(run(s, line, &t), 0);
-        ck_assert_msg(strstr(t, (*d)->usage) != NULL, "help %s: no usage", (*d)->name);
+        char usage[CMD_USAGE_MAX];
+        ck_assert_msg(strstr(t, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
+                      "help %s: no usage", (*d)->name);
         ck_assert_msg(strstr(t, "\nexamples:\n") != NULL, "help %s: no examples", (*d)->name);
         for (const char *const *e = (*d)->examples; *e; e++) {
             char ex[512];
