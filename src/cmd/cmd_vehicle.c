@@ -47,15 +47,16 @@ static struct res *load_result(struct cmd_ctx *c, const struct vehicle *v,
     struct res *r = res_rec();
     if (!r)
         return NULL;
-    res_add(r, "file", NULL, RES_F_JSON, res_str(c->argv[0]));
+    const char *file = args_str(c->args, "FILE");
+    res_add(r, "file", NULL, RES_F_JSON, res_str(file));
     res_add(r, "name", NULL, RES_F_JSON, res_str(v->name));
     struct res *models = res_add(r, "models", NULL, RES_F_JSON, res_list());
     size_t w = c->o->width > 0 ? (size_t)c->o->width : 80, total = 0;
-    size_t len = strlen("loaded  from : models") + strlen(v->name) + strlen(c->argv[0]);
+    size_t len = strlen("loaded  from : models") + strlen(v->name) + strlen(file);
     for (int i = 0; i < an->n; i++)
         total += strlen(an->model[i].name) + 1;
     struct strbuf sb = {0};
-    sb_printf(&sb, "loaded %s from %s: models", v->name, c->argv[0]);
+    sb_printf(&sb, "loaded %s from %s: models", v->name, file);
     int shown = an->n;
     for (int i = 0; i < an->n; i++) {
         res_push(models, res_str(an->model[i].name));
@@ -89,16 +90,9 @@ int cmd_load(struct cmd_ctx *c)
     struct vehfile_error e = {0};
     char *text = NULL;
     struct vehfile_ident id;
-    int force = c->argc == 2 && (strcmp(c->argv[0], "-f") == 0 || strcmp(c->argv[0], "--force") == 0);
-    if (c->argc == 2 && !force)
-        return cmd_fail(c, c->argv[0][0] == '-' ? "unknown option '%s' (usage: load [-f] FILE)"
-                                                : "too many arguments (usage: load [-f] FILE)",
-                        c->argv[0]);
-    if (force) {
-        c->argv++; /* the file is argv[0] from here on */
-        c->argc--;
-    }
-    if (vehfile_load_ident(c->argv[0], &v, &text, &id, &e)) {
+    int force = args_has(c->args, "-f");
+    const char *file = args_str(c->args, "FILE");
+    if (vehfile_load_ident(file, &v, &text, &id, &e)) {
         c->err_where = e.where;
         c->err = e.msg;
         c->status = 1;
@@ -110,14 +104,14 @@ int cmd_load(struct cmd_ctx *c)
         return -1;
     }
     struct vehicle *orig = vehicle_clone(v), *base = vehicle_clone(v);
-    char *path = strdup(c->argv[0]);
+    char *path = strdup(file);
     char *err = NULL;
     char *notes[8];
     int nn = vehicle_plausibility(v, notes, 7);
     /* recovery files of the file (io/vehwrite.h): said, so that their edits are not
      * forgotten */
     int nr = 0;
-    char *rec = nn >= 0 ? vehwrite_recover_found(c->argv[0], &nr) : NULL;
+    char *rec = nn >= 0 ? vehwrite_recover_found(file, &nr) : NULL;
     if (rec) {
         if (asprintf(&notes[nn], "%s %s the unsaved edits of %s that ended without quitting "
                      "('load' %s to go on)", rec, nr > 1 ? "hold" : "holds",
@@ -146,7 +140,7 @@ int cmd_load(struct cmd_ctx *c)
     if (built)
         c->result = load_result(c, v, s->spare, notes, nn);
     if (!built || cmd_result_ready(c)) {
-        cmd_fail(c, "%s: %s", c->argv[0], built ? "out of memory" : err);
+        cmd_fail(c, "%s: %s", file, built ? "out of memory" : err);
         free(err);
         for (int i = 0; i < nn; i++)
             free(notes[i]);
@@ -429,26 +423,20 @@ static int show_vehicle(struct cmd_ctx *c)
     return 0;
 }
 
-int cmd_show(struct cmd_ctx *c)
+/* show derivatives, show model MODEL, show vehicle: the sub-commands of show. */
+static int cmd_show_derivatives(struct cmd_ctx *c)
 {
-    static const char *const whats[] = {"derivatives", "model", "vehicle"};
-    const char *w = c->argv[0];
-    int k = -1;
-    size_t n = strlen(w);
-    for (int i = 0; i < 3; i++)
-        if (n > 0 && strncmp(whats[i], w, n) == 0)
-            k = i;
-    if (k < 0)
-        return cmd_fail(c, "unknown item '%s' (usage: show derivatives|model MODEL|vehicle)", w);
-    if (k == 1 && c->argc != 2)
-        return cmd_fail(c, "missing model name (usage: show model MODEL)");
-    if (k != 1 && c->argc != 1)
-        return cmd_fail(c, "too many arguments (usage: show %s)", whats[k]);
-    switch (k) {
-    case 0: return show_derivatives(c);
-    case 1: return show_model(c, c->argv[1]);
-    default: return show_vehicle(c);
-    }
+    return show_derivatives(c);
+}
+
+static int cmd_show_model(struct cmd_ctx *c)
+{
+    return show_model(c, args_str(c->args, "MODEL"));
+}
+
+static int cmd_show_vehicle(struct cmd_ctx *c)
+{
+    return show_vehicle(c);
 }
 
 
@@ -456,10 +444,7 @@ int cmd_show(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_load = {
     .name = "load",
-    .min_args = 1,
-    .max_args = 2,
     .args = "[-f] FILE",
-    .usage = "load [-f] FILE",
     .summary = "Load a vehicle file, replacing the current vehicle (unsaved edits: asked first, -f: not).",
     .help = "Reads a vehicle file (doc/vehicle-format.md), checks every key and builds its\n"
             "models. On any error the session keeps the vehicle it had. The undo log starts\n"
@@ -471,10 +456,18 @@ const struct cmd_desc cmd_desc_load = {
 
 const struct cmd_desc cmd_desc_show = {
     .name = "show",
-    .min_args = 1,
-    .max_args = 2,
-    .args = "derivatives | model MODEL | vehicle",
-    .usage = "show derivatives|model MODEL|vehicle",
+    .subs = (const struct cmd_desc *const[]){
+        &(const struct cmd_desc){.name = "derivatives", .args = "",
+                                 .summary = "every parameter with its value, unit and meaning",
+                                 .run = cmd_show_derivatives},
+        &(const struct cmd_desc){.name = "model", .args = "MODEL",
+                                 .summary = "the model's title, source, states, inputs, A, B",
+                                 .run = cmd_show_model},
+        &(const struct cmd_desc){.name = "vehicle", .args = "",
+                                 .summary = "name, source, file, flight condition, models",
+                                 .run = cmd_show_vehicle},
+        NULL},
+    .sub_noun = "item",
     .summary = "Show the derivatives, a model's matrices, or the vehicle.",
     .help = "derivatives: every parameter of the vehicle with its value, unit and meaning\n"
             "(the names 'set' takes). model MODEL: the model's title, source, states, inputs\n"
@@ -483,6 +476,5 @@ const struct cmd_desc cmd_desc_show = {
             "'coupling'). vehicle: name, source, file,\n"
             "flight condition and the models built. Each word may be shortened ('show d').",
     .examples = (const char *const[]){"show derivatives", "show model dr", "show vehicle", NULL},
-    .run = cmd_show,
     .flags = CMD_NEEDS_VEHICLE,
 };

@@ -6,7 +6,6 @@
 #include "core/hq.h"
 
 int cmd_load(struct cmd_ctx *c);    /* cmd_vehicle.c */
-int cmd_show(struct cmd_ctx *c);
 int cmd_set(struct cmd_ctx *c);     /* cmd_edit.c */
 int cmd_reset(struct cmd_ctx *c);
 int cmd_undo(struct cmd_ctx *c);
