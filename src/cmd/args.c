@@ -251,14 +251,19 @@ struct match {
     unsigned char reserved[CMD_ARGS_MAX]; /* word i is a literal of the form */
     int far, far_what;       /* the furthest word a failure was at; 'm' missing, 'x' too
                               * many, 'u' unexpected */
+    char far_kind[48], far_after[48]; /* missing: the kind wanted after a flag ("") */
 };
 
-/* Notes a failure at word w. */
+/* Notes a failure at word w: at the same word, words missing outrank words left over,
+ * which outrank a word that fits nothing. */
 static void fail_at(struct match *m, int w, int what)
 {
-    if (w > m->far || (w == m->far && what == 'm')) {
+    int rank = what == 'm' ? 3 : what == 'x' ? 2 : 1;
+    int had = m->far_what == 'm' ? 3 : m->far_what == 'x' ? 2 : m->far_what ? 1 : 0;
+    if (w > m->far || (w == m->far && rank > had)) {
         m->far = w;
         m->far_what = what;
+        m->far_after[0] = 0;
     }
 }
 
@@ -293,11 +298,20 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
     if (t == f->item[it].ntok) /* the item done: the rest of its run, or the next */
         return f->item[it].opt ? m_at(m, f->item[it].rs, w, used, x)
                                : m_at(m, it + 1, w, 0, x);
+    const struct cmd_argtok *tk = &f->tok[f->item[it].first + t];
     if (w >= m->argc) {
         fail_at(m, w, 'm');
+        if (m->far == w && m->far_what == 'm' && t > 0 && tk->kind &&
+            f->tok[f->item[it].first + t - 1].text[0] == '-')
+            snprintf(m->far_kind, sizeof m->far_kind, "%s", tk->kind),
+                snprintf(m->far_after, sizeof m->far_after, "%s",
+                         f->tok[f->item[it].first + t - 1].text);
+        else if (m->far == w && m->far_what == 'm' && w > 0 && tk->kind && m->a->n > 0 &&
+                 m->a->v[m->a->n - 1].key[0] == '-' && m->a->v[m->a->n - 1].val[0] == '-')
+            snprintf(m->far_kind, sizeof m->far_kind, "%s", tk->kind),
+                snprintf(m->far_after, sizeof m->far_after, "%s", m->a->v[m->a->n - 1].val);
         return 0;
     }
-    const struct cmd_argtok *tk = &f->tok[f->item[it].first + t];
     const char *word = m->argv[w];
     struct cmd_kctx x2 = x;
     if (!tk->kind) {
@@ -305,7 +319,7 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
             fail_at(m, w, 'u');
             return 0;
         }
-    } else if (m->reserved[w] ||
+    } else if ((m->reserved[w] && strcmp(tk->kind, "TEXT") != 0) ||
                (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2))) {
         fail_at(m, w, 'u');
         return 0;
@@ -331,6 +345,16 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
     return 0;
 }
 
+/* Whether binding i of a is a kind's word (not a literal's). */
+static int arg_is_kind(const struct cmd_args *a, int i)
+{
+    for (int t = 0; t < a->f.ntok; t++)
+        if (a->v[i].key == a->f.tok[t].text)
+            return a->f.tok[t].kind != NULL || (t + 1 < a->f.ntok && a->f.tok[t + 1].kind &&
+                                                a->f.tok[t].opt && a->f.tok[t + 1].opt);
+    return 1;
+}
+
 /* Whether w looks like an option (-x, --xy), not a number or a file "-". */
 static int optlike(const char *w)
 {
@@ -349,8 +373,16 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
     }
     int minw = -1, maxw = 0;
     unsigned char known[CMD_ARGS_MAX] = {0}; /* word i is a literal of some form */
-    /* first with the words checked against the session's names, then any word a kind */
-    for (int strict = s ? 1 : 0; strict >= 0; strict--) {
+    /* first with the words checked against the session's names, then any word a kind; of
+     * the forms that fit, the one whose literals took the most words ('record off' is
+     * the form 'off', not a FILE named off) */
+    struct cmd_args *best = malloc(sizeof *best);
+    int best_lit = -1;
+    if (!best) {
+        err_set(err, "out of memory");
+        return -1;
+    }
+    for (int strict = s ? 1 : 0; strict >= 0 && best_lit < 0; strict--) {
         m.strict = strict;
         for (int k = 0; cmd_form_parse(tpl, k, &a->f, NULL) > 0; k++) {
             struct cmd_form *f = &a->f;
@@ -371,11 +403,23 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
             }
             a->n = 0;
             if (m_at(&m, 0, 0, 0, (struct cmd_kctx){-1, -1})) {
-                a->form = k;
-                return 0;
+                int lit = 0;
+                for (int i = 0; i < a->n; i++)
+                    lit += !arg_is_kind(a, i);
+                if (lit > best_lit) {
+                    a->form = k;
+                    best_lit = lit;
+                    *best = *a;
+                }
             }
         }
     }
+    if (best_lit >= 0) { /* its keys point into a->f, which holds its form again */
+        *a = *best;
+        free(best);
+        return 0;
+    }
+    free(best);
     a->n = 0;
     if (minw < 0)
         minw = 0;
@@ -392,7 +436,9 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
             err_set(err, "unknown option '%s'", argv[w]);
             return -1;
         }
-    if (m.far_what == 'm')
+    if (m.far_what == 'm' && m.far_after[0]) /* tmux's "-f expects an argument" */
+        err_set(err, "missing %s after %s", m.far_kind, m.far_after);
+    else if (m.far_what == 'm')
         err_set(err, "missing argument");
     else if (m.far_what == 'x' || m.far < 0 || m.far >= argc)
         err_set(err, "too many arguments");

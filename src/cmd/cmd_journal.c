@@ -290,14 +290,10 @@ int cmd_record(struct cmd_ctx *c)
     struct session *s = c->s;
     if (s->source_depth > 0)
         return cmd_fail(c, "not inside a sourced script (a journal records the 'source' line)");
-    int replace = strcmp(c->argv[0], "-f") == 0;
-    if (replace && c->argc == 1)
-        return cmd_fail(c, "missing FILE after -f (usage: record [-f] FILE | record off)");
-    if (c->argc == 2 && !replace)
-        return cmd_fail(c, "too many arguments (usage: record [-f] FILE | record off)");
-    const char *arg = c->argv[replace];
-    if (!replace && strcmp(arg, "off") == 0)
+    int replace = args_has(c->args, "-f");
+    if (args_has(c->args, "off"))
         return record_off(c);
+    const char *arg = args_str(c->args, "FILE");
     if (s->record)
         return cmd_fail(c, "already recording %s (use 'record off' first)", s->record_path);
     char *path = cmd_outpath(s, arg);
@@ -350,7 +346,7 @@ int cmd_record(struct cmd_ctx *c)
 int cmd_source(struct cmd_ctx *c)
 {
     struct session *s = c->s;
-    const char *name = c->argv[0];
+    const char *name = args_str(c->args, "FILE");
     if (s->source_depth >= SCRIPT_MAX_DEPTH)
         return cmd_fail(c,
                         "scripts nested too deep: 'source' nests at most %d scripts (does '%s' "
@@ -415,10 +411,7 @@ int cmd_source(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_record = {
     .name = "record",
-    .min_args = 1,
-    .max_args = 2,
     .args = "[-f] FILE | off",
-    .usage = "record [-f] FILE | record off",
     .summary = "Journal the commands that succeed into a new replayable script (-f: replace a "
                "file).",
     .help = "Creates FILE (in the output folder unless it names a folder) and writes to it the\n"
@@ -434,10 +427,7 @@ const struct cmd_desc cmd_desc_record = {
 
 const struct cmd_desc cmd_desc_source = {
     .name = "source",
-    .min_args = 1,
-    .max_args = 1,
     .args = "FILE",
-    .usage = "source FILE",
     .summary = "Run a script inside this session (at most " CMD_STR(SCRIPT_MAX_DEPTH)
                " nested; never the journal being recorded).",
     .help = "Runs FILE's commands as if typed here; it stops at the first failing command\n"

@@ -15,20 +15,12 @@
 /* The words of 'save': -f (or --force) and at most one FILE. Returns 0, or -1 with c->err. */
 static int save_args(struct cmd_ctx *c, int *force, const char **path)
 {
-    *force = 0;
-    *path = NULL;
-    for (int i = 0; i < c->argc; i++) {
-        const char *w = c->argv[i];
-        if (strcmp(w, "-f") == 0 || strcmp(w, "--force") == 0)
-            *force = 1;
-        else if (w[0] == '-' && w[1])
-            return cmd_fail(c, "unknown option '%s' (usage: save [-f] [FILE]; a file named "
-                               "'%s' is './%s')", w, w, w);
-        else if (*path)
-            return cmd_fail(c, "too many arguments (usage: save [-f] [FILE])");
-        else
-            *path = w;
-    }
+    *force = args_has(c->args, "-f");
+    *path = args_str(c->args, "FILE");
+    const char *w = *path;
+    if (w && w[0] == '-' && w[1])
+        return cmd_fail(c, "unknown option '%s' (usage: save [-f] [FILE]; a file named "
+                           "'%s' is './%s')", w, w, w);
     return 0;
 }
 
@@ -154,10 +146,7 @@ int cmd_save(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_save = {
     .name = "save",
-    .min_args = 0,
-    .max_args = 2,
     .args = "[-f] [FILE]",
-    .usage = "save [-f] [FILE]",
     .summary = "Write the vehicle file keeping its layout; -f even over a changed, read-only or "
                "other file.",
     .help = "Writes the vehicle with the edits put in place, keeping the loaded file's comments\n"
