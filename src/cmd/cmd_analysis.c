@@ -60,7 +60,7 @@ static const char *per_time(char *buf, size_t len, const char *pre, const struct
 
 int cmd_eig(struct cmd_ctx *c)
 {
-    int k = cmd_need_model(c, c->argv[0]);
+    int k = cmd_need_model(c, args_str(c->args, "MODEL"));
     if (k < 0)
         return -1;
     const struct modes *ms = &c->s->an->modes[k];
@@ -170,8 +170,11 @@ static struct res *modes_one(struct cmd_ctx *c, int k)
 static int each_model(struct cmd_ctx *c, struct res *(*one)(struct cmd_ctx *, int))
 {
     int idx[ANALYSIS_MAX_MODELS], n;
-    if (c->argc) {
-        if ((idx[0] = cmd_need_model(c, c->argv[0])) < 0)
+    const char *name = args_str(c->args, "MODEL");
+    if (!name)
+        name = args_str(c->args, "FULLMODEL");
+    if (name) {
+        if ((idx[0] = cmd_need_model(c, name)) < 0)
             return -1;
         n = 1;
     } else {
@@ -330,21 +333,22 @@ static struct res *compare_one(struct cmd_ctx *c, int k)
 int cmd_compare(struct cmd_ctx *c)
 {
     /* a full model is compared with its approximations; an approximation has none */
-    if (c->argc) {
-        int k = cmd_need_model(c, c->argv[0]);
+    const char *name = args_str(c->args, "FULLMODEL");
+    if (name) {
+        int k = cmd_need_model(c, name);
         if (k < 0)
             return -1;
         if (!analysis_is_any_full(c->s->an, k)) {
-            const char *of = approximates(c->argv[0], "lat")   ? "lat"
-                             : approximates(c->argv[0], "lon") ? "lon"
+            const char *of = approximates(name, "lat")   ? "lat"
+                             : approximates(name, "lon") ? "lon"
                                                                : NULL;
             if (of)
                 return cmd_fail(c, "'%s' is an approximation of %s: compare the full model "
                                    "('compare %s')",
-                                c->argv[0], of, of);
+                                name, of, of);
             return cmd_fail(c, "'%s' is not a full model: compare takes a full model (lat, "
                                "lon, ...)",
-                            c->argv[0]);
+                            name);
         }
     }
     return each_model(c, compare_one);
@@ -354,10 +358,7 @@ int cmd_compare(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_eig = {
     .name = "eig",
-    .min_args = 1,
-    .max_args = 1,
     .args = "MODEL",
-    .usage = "eig MODEL",
     .summary = "List a model's eigenvalues.",
     .help = "The roots of the model's characteristic equation, each with the mode it belongs\n"
             "to. 'show vehicle' lists the models.",
@@ -368,10 +369,7 @@ const struct cmd_desc cmd_desc_eig = {
 
 const struct cmd_desc cmd_desc_modes = {
     .name = "modes",
-    .min_args = 0,
-    .max_args = 1,
     .args = "[MODEL]",
-    .usage = "modes [MODEL]",
     .summary = "Name a model's modes and give their damping, frequency and time constants.",
     .help = "Without MODEL, every full model. For each mode: damping ratio, natural and\n"
             "damped frequency, period, time constant, and time to half or double amplitude;\n"
@@ -383,10 +381,7 @@ const struct cmd_desc cmd_desc_modes = {
 
 const struct cmd_desc cmd_desc_compare = {
     .name = "compare",
-    .min_args = 0,
-    .max_args = 1,
     .args = "[FULLMODEL]",
-    .usage = "compare [lat]",
     .summary = "Compare each mode of a full model with every approximation of it: err % = "
                "(approx - full)/full, of zeta and wn for a pair, of the root itself for "
                "real roots (so a sign change is beyond -100 %; doc/theory.md §3).",

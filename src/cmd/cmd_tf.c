@@ -39,13 +39,9 @@ static struct res *root_rec(double complex z)
 
 int cmd_tf(struct cmd_ctx *c)
 {
-    int nondim = 0, i = 0;
-    if (c->argc > 0 && strcmp(c->argv[0], "--nondim") == 0)
-        nondim = 1, i = 1;
-    if (c->argc - i != 3)
-        return cmd_fail(c, "%s (usage: tf [--nondim] MODEL OUTPUT INPUT)",
-                        c->argc - i < 3 ? "missing argument" : "too many arguments");
-    const char *mname = c->argv[i], *oname = c->argv[i + 1], *iname = c->argv[i + 2];
+    int nondim = args_has(c->args, "--nondim");
+    const char *given = args_str(c->args, "MODEL"), *mname = given;
+    const char *oname = args_str(c->args, "OUTPUT"), *iname = args_str(c->args, "INPUT");
     char nd[MODEL_NAME_MAX + 4];
     if (nondim) {
         int k0 = analysis_find(c->s->an, mname);
@@ -90,7 +86,7 @@ int cmd_tf(struct cmd_ctx *c)
                   c->s->veh->name, oname, iname, mo->name);
     else
         res_title(r, "%s: %s/%s of %s", c->s->veh->name, oname, iname, mo->name);
-    res_add(r, "model", NULL, RES_F_JSON, res_str(nondim ? c->argv[i] : mo->name));
+    res_add(r, "model", NULL, RES_F_JSON, res_str(nondim ? given : mo->name));
     res_add(r, "nondim", NULL, RES_F_JSON, res_bool(nondim));
     res_add(r, "prime", NULL, RES_F_JSON, res_bool(prime));
     res_add(r, "variable", NULL, RES_F_JSON, res_str(sv));
@@ -140,10 +136,7 @@ int cmd_tf(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_tf = {
     .name = "tf",
-    .min_args = 3,
-    .max_args = 4,
     .args = "[--nondim] MODEL OUTPUT INPUT",
-    .usage = "tf [--nondim] MODEL OUTPUT INPUT",
     .summary = "Transfer function from an input to a state: polynomials, factors, gain, DC gain.",
     .help = "OUTPUT is one of the model's states, INPUT one of its inputs ('show model MODEL'\n"
             "lists both). --nondim gives an underwater vehicle's function in the prime system\n"
