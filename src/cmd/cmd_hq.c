@@ -12,7 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define HQ_USAGE "hq [MODEL] [CLASS] [CATEGORY]"
 #define HQ_CHOICES "classes I, II-C, II-L, III, IV; categories A, B, C"
 
 int cmd_hq_args(struct cmd_ctx *c, int argc, char *const *argv, enum hq_class *cls,
@@ -351,16 +350,17 @@ int cmd_hq(struct cmd_ctx *c)
     char *words[3];
     int nw = 0;
     const char *one = NULL;
-    for (int i = 0; i < c->argc; i++) {
+    char usage[CMD_USAGE_MAX];
+    for (int i = 0; i < c->args->n; i++) { /* MODEL, CLASS, CATEGORY, as the words came */
         enum hq_class k;
         enum hq_category g;
-        const char *w = c->argv[i];
+        const char *w = c->args->v[i].val;
         if (hq_class_parse(w, &k) == 0 || hq_category_parse(w, &g) == 0) {
-            words[nw++] = c->argv[i];
+            words[nw++] = (char *)w;
         } else if (analysis_find(c->s->an, w) >= 0) {
             if (one)
-                return cmd_fail(c, "two models ('%s' and '%s'); give one (usage: " HQ_USAGE ")",
-                                one, w);
+                return cmd_fail(c, "two models ('%s' and '%s'); give one (usage: %s)", one, w,
+                                cmd_usage(&cmd_desc_hq, NULL, usage, sizeof usage));
             one = w;
         } else {
             return cmd_fail(c, "unknown class, category or model '%s' (" HQ_CHOICES
@@ -421,10 +421,7 @@ int cmd_hq(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_hq = {
     .name = "hq",
-    .min_args = 0,
-    .max_args = 3,
     .args = "[MODEL] [CLASS] [CATEGORY]",
-    .usage = HQ_USAGE,
     .summary = "Grade the modes against MIL-F-8785C: each criterion's value, limits, level "
                "and margin.",
     .help = "MODEL grades that model alone (a full model or an approximation); by default\n"

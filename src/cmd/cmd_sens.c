@@ -14,7 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SENS_USAGE "sens [MODEL] [MODE]"
 #define SENS_TEXT_TOP 6  /* parameters in a mode's text table */
 #define SENS_TEXT_NAMES 3 /* parameters named in a mode's ranking sentence */
 
@@ -174,8 +173,9 @@ int cmd_sens(struct cmd_ctx *c)
 {
     const struct analysis *an = c->s->an;
     int k;
-    if (c->argc >= 1) {
-        k = cmd_need_model(c, c->argv[0]);
+    const char *model = args_str(c->args, "MODEL");
+    if (model) {
+        k = cmd_need_model(c, model);
         if (k < 0)
             return -1;
         if (!sens_can(c->s, k))
@@ -195,7 +195,7 @@ int cmd_sens(struct cmd_ctx *c)
     }
     const char *mname = an->model[k].name;
     const struct modes *ms = &an->modes[k];
-    const char *want = c->argc >= 2 ? c->argv[1] : NULL;
+    const char *want = args_str(c->args, "MODE");
     if (want && !modes_find(ms, want)) {
         char list[MODEL_MAX_N * (MODE_NAME_MAX + 1)] = "";
         for (int i = 0; i < ms->n; i++)
@@ -306,10 +306,7 @@ int cmd_sens(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_sens = {
     .name = "sens",
-    .min_args = 0,
-    .max_args = 2,
     .args = "[MODEL] [MODE]",
-    .usage = SENS_USAGE,
     .summary = "Eigenvalue sensitivities: how much each parameter moves each mode's damping, "
                "frequency or root.",
     .help = "First-order d(lambda)/dp of every mode of MODEL (default: lat, else lon) to every\n"

@@ -271,6 +271,15 @@ static void k_modes(struct cands *c, const struct session *s, const struct actx 
             add(c, s->an->modes[x->model].mode[i].name);
 }
 
+/* A mode of the model named before (any word with no vehicle loaded). */
+static int v_mode(const struct session *s, const struct actx *x, const char *w, int eq)
+{
+    (void)eq;
+    if (!s->veh)
+        return 1;
+    return ctx_model(s, x) && modes_find(&s->an->modes[x->model], w) != NULL;
+}
+
 /* A mode's numbers; for an approximation also its errors against the full model. */
 static void k_quantities(struct cands *c, const struct session *s, const struct actx *x, int eq)
 {
@@ -393,7 +402,7 @@ static const struct kind kinds[] = {
     {"STATE", k_states, v_state, 0},
     {"OUTPUT", k_states, v_state, 0},
     {"INPUT", k_inputs, v_input, 0},
-    {"MODE", k_modes, NULL, 0},
+    {"MODE", k_modes, v_mode, 0},
     {"QUANTITY", k_quantities, NULL, 0},
     {"OP", k_ops, v_op, 0},
     {"FILE", k_files, NULL, 0},
