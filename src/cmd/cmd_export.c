@@ -21,7 +21,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define EXPORT_USAGE "export [-f] csv|json FILE COMMAND [ARGS...]"
 #define EXPORT_MAX_TABLES 64 /* more than the full models any vehicle has */
 
 /* The path of table k of n: file itself for one, else file with "-name" (or "-k") before
@@ -158,15 +157,14 @@ static int export_write(struct cmd_ctx *c, int nf, char **path, struct strbuf *t
 
 int cmd_export(struct cmd_ctx *c)
 {
-    int force = strcmp(c->argv[0], "-f") == 0, a = force;
-    if (c->argc - a < 3)
-        return cmd_fail(c, "missing argument (usage: " EXPORT_USAGE ")");
-    const char *fmt = c->argv[a], *file = c->argv[a + 1];
-    int csv = strcmp(fmt, "csv") == 0;
-    if (!csv && strcmp(fmt, "json") != 0)
-        return cmd_fail(c, "unknown format '%s' (csv or json; usage: " EXPORT_USAGE ")", fmt);
-    int n = c->argc - a - 2;
-    char **w = c->argv + a + 2;
+    int force = args_has(c->args, "-f");
+    int csv = strcmp(c->sub->name, "csv") == 0; /* the sub-command: csv or json */
+    const char *file = args_str(c->args, "FILE");
+    char *w[CMD_MAX_ARGS]; /* the command exported and its words */
+    int n = 0;
+    w[n++] = (char *)args_str(c->args, "COMMAND");
+    for (const char *t; n < CMD_MAX_ARGS && (t = args_nth(c->args, "TEXT", n - 1));)
+        w[n++] = (char *)t;
     if (strcmp(w[0], "export") == 0)
         return cmd_fail(c, "export exports another command's result, not its own");
     struct res *r = NULL;
@@ -231,7 +229,7 @@ int cmd_export(struct cmd_ctx *c)
         struct res *files = res_add(out, "files", NULL, RES_F_JSON, res_list());
         for (int k = 0; k < nf; k++)
             res_push(files, res_str(path[k]));
-        res_add(out, "format", NULL, RES_F_JSON, res_str(fmt));
+        res_add(out, "format", NULL, RES_F_JSON, res_str(c->sub->name));
         res_add(out, "of", NULL, RES_F_JSON, res_str(w[0]));
         struct strbuf sb = {0};
         for (int k = 0; k < nf; k++)
@@ -265,10 +263,16 @@ done:
 
 const struct cmd_desc cmd_desc_export = {
     .name = "export",
-    .min_args = 3,
-    .max_args = -1,
-    .args = "[-f] csv|json FILE COMMAND [TEXT...]",
-    .usage = EXPORT_USAGE,
+    .args = "[-f]",
+    .subs = (const struct cmd_desc *const[]){
+        &(const struct cmd_desc){.name = "csv", .args = "FILE COMMAND [TEXT...]",
+                                 .summary = "its tables as CSV, one file per table",
+                                 .run = cmd_export},
+        &(const struct cmd_desc){.name = "json", .args = "FILE COMMAND [TEXT...]",
+                                 .summary = "the object --json prints",
+                                 .run = cmd_export},
+        NULL},
+    .sub_noun = "format",
     .summary = "Write the result of eig, modes, compare, tf, assert or sim to FILE as CSV or JSON.",
     .help = "Runs COMMAND and writes its result to FILE (into -o DIR when the name has no\n"
             "folder), atomically. CSV: '#' lines name the command, splane's version, the\n"
@@ -280,6 +284,5 @@ const struct cmd_desc cmd_desc_export = {
     .examples = (const char *const[]){"export csv modes.csv modes lat",
                                       "export json cmp.json compare",
                                       "export -f csv tf.csv tf lat beta dR", NULL},
-    .run = cmd_export,
     .flags = CMD_NEEDS_VEHICLE,
 };
