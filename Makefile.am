@@ -72,7 +72,10 @@ if HAVE_CHECK
 check_PROGRAMS += tests/unit/test_num tests/unit/test_core tests/unit/test_io \
 	tests/unit/test_cmd tests/unit/test_plot tests/unit/test_tfsim \
 	tests/unit/test_journal tests/unit/test_analysis tests/unit/test_save tests/unit/test_track
-check_PROGRAMS += tests/unit/test_descr
+check_PROGRAMS += tests/unit/test_descr tests/unit/test_args
+tests_unit_test_args_SOURCES = tests/unit/test_args.c tests/unit/testutil.h
+tests_unit_test_args_CFLAGS = $(TEST_UNIT_CFLAGS)
+tests_unit_test_args_LDADD = $(TEST_UNIT_LDADD)
 tests_unit_test_descr_SOURCES = tests/unit/test_descr.c tests/unit/testutil.h
 tests_unit_test_descr_CFLAGS = $(TEST_UNIT_CFLAGS)
 tests_unit_test_descr_LDADD = $(TEST_UNIT_LDADD)
@@ -161,6 +164,7 @@ TESTS += tests/unit/test_analysis
 TESTS += tests/unit/test_save
 TESTS += tests/unit/test_track
 TESTS += tests/unit/test_descr
+TESTS += tests/unit/test_args
 TESTS += tests/unit/test_numparse
 else
 TESTS += tests/nocheck.sh

@@ -440,8 +440,8 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
         err_set(err, "missing %s after %s", m.far_kind, m.far_after);
     else if (m.far_what == 'm')
         err_set(err, "missing argument");
-    else if (m.far_what == 'x' || m.far < 0 || m.far >= argc)
-        err_set(err, "too many arguments");
+    else if (m.far < 0 || m.far >= argc || (m.far_what == 'x' && !known[m.far]))
+        err_set(err, "too many arguments"); /* a keyword given twice is unexpected */
     else
         err_set(err, "unexpected argument '%s'", argv[m.far]);
     return -1;

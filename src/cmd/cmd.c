@@ -193,11 +193,15 @@ static int parse_words(const struct session *s, const struct cmd_desc *d, int n,
 }
 
 /* Marks the session as having named a linearized model when a word names one the
- * analysis has (core/analysis.h: an->linear), so that edits' reports follow them. */
-static void note_linear(struct session *s, int n, char **w)
+ * analysis has (core/analysis.h: an->linear), so that edits' reports follow them: the
+ * words parsed as models (a), or every word of a handler not converted yet. */
+static void note_linear(struct session *s, const struct cmd_args *a, int n, char **w)
 {
-    for (int i = 1; i < n; i++) {
-        int k = analysis_find(s->an, w[i]);
+    for (int i = 0; a ? i < a->n : i < n - 1; i++) {
+        const char *word = a ? a->v[i].val : w[i + 1];
+        if (a && strcmp(a->v[i].key, "MODEL") != 0 && strcmp(a->v[i].key, "FULLMODEL") != 0)
+            continue;
+        int k = analysis_find(s->an, word);
         if (k >= 0 && s->an->linear[k])
             s->lin_named = 1;
     }
@@ -494,7 +498,7 @@ static int exec_words(struct session *s, int n, char **w, const char *where, str
             free(lerr);
             return 1;
         }
-        note_linear(s, n, w);
+        note_linear(s, c.args, n, w);
     }
     o->oom = 0;
     int rc = (sd ? sd : d)->run(&c);

@@ -1,0 +1,395 @@
+/* test_args.c - the argument parser (cmd/args.h) and the descriptors it reads. Plan: every
+ * command's and sub-command's usage is the one generated from its template (only the
+ * handlers not converted yet keep a hand-written one, and this test names them), every
+ * form of every template parses and its sample words parse back to that form; the parser
+ * by itself: flags and their long spellings, KEY VALUE groups in any order, repeats,
+ * comma lists, NAME=VALUE, the literal form preferred ('record off'), kinds told apart by
+ * the session's names (hq's MODEL, CLASS, CATEGORY in any order) and any word taken when
+ * none fits; its errors (missing, too many, unknown option, unexpected, a flag's value
+ * missing); sub-commands found by name, prefix, with did-you-mean; the executor's words
+ * naming a linearized model mark the session (no list of names in the executor). */
+#include "cmd/args.h"
+#include "cmd/cmd.h"
+#include "cmd/complete.h"
+#include "cmd/session.h"
+#include "io/numparse.h"
+#include "testutil.h"
+
+#include <string.h>
+
+/* The commands whose handlers still read argv and keep their hand-written usage; the pass
+ * that converts them empties this list. */
+static const char *const legacy[] = {"set", "reset", "undo", "redo", "diff", "trim",
+                                     "linearize", "sweep", "shape", "sim", "plot", "assert",
+                                     NULL};
+
+static int is_legacy(const char *name)
+{
+    for (int i = 0; legacy[i]; i++)
+        if (strcmp(legacy[i], name) == 0)
+            return 1;
+    return 0;
+}
+
+/* Runs line in s; *text gets stdout and stderr (allocated). Returns the status. */
+static int run(struct session *s, const char *line, char **text)
+{
+    struct out o;
+    struct out_buffer b;
+    out_init_buffer(&o, &b, 0);
+    int rc = cmd_exec_line(s, line, "test:1", &o);
+    *text = b.data ? b.data : strdup("");
+    return rc;
+}
+
+static struct session *load(const char *file)
+{
+    struct session *s = session_new();
+    char line[1200], *t;
+    snprintf(line, sizeof line, "load %s", srcpath(file));
+    ck_assert_int_eq(run(s, line, &t), 0);
+    free(t);
+    return s;
+}
+
+/* The usage the template gives: NAME FORM | NAME FORM ..., sub-commands after the
+ * command's own words. */
+static void expected_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char *buf,
+                           size_t n)
+{
+    char tpl[CMD_TEMPLATE_MAX];
+    const char *t = d->args ? d->args : "";
+    if (sub) {
+        snprintf(tpl, sizeof tpl, "%s%s%s%s%s", d->args ? d->args : "",
+                 d->args && *d->args ? " " : "", sub->name, *sub->args ? " " : "", sub->args);
+        t = tpl;
+    }
+    size_t len = 0;
+    buf[0] = 0;
+    for (const char *p = t;;) {
+        const char *e = strstr(p, " | ");
+        int fl = (int)(e ? (size_t)(e - p) : strlen(p));
+        len += (size_t)snprintf(buf + len, n - len, "%s%s%s%.*s", len ? " | " : "", d->name,
+                                fl ? " " : "", fl, p);
+        if (!e)
+            break;
+        p = e + 3;
+    }
+}
+
+START_TEST(usage_from_template)
+{
+    struct session *s = load("vehicles/bizjet.veh");
+    for (const struct cmd_desc *const *dp = cmd_commands; *dp; dp++) {
+        const struct cmd_desc *d = *dp;
+        char got[CMD_USAGE_MAX], want[CMD_USAGE_MAX];
+        cmd_usage(d, NULL, got, sizeof got);
+        if (is_legacy(d->name)) {
+            ck_assert_msg(d->usage && strcmp(got, d->usage) == 0, "%s: its own usage",
+                          d->name);
+            continue;
+        }
+        ck_assert_msg(!d->usage, "%s: a hand-written usage beside its template", d->name);
+        ck_assert_msg(d->min_args == 0 && d->max_args == 0, "%s: counts beside its template",
+                      d->name);
+        if (!d->subs) {
+            expected_usage(d, NULL, want, sizeof want);
+            ck_assert_str_eq(got, want);
+        } else {
+            ck_assert_msg(d->run == NULL, "%s: a handler beside its sub-commands", d->name);
+            for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
+                ck_assert_msg((*sp)->run && (*sp)->summary && (*sp)->args, "%s %s: incomplete",
+                              d->name, (*sp)->name);
+                ck_assert_msg(strstr(got, (*sp)->name), "%s: usage '%s' lacks %s", d->name, got,
+                              (*sp)->name);
+                char sg[CMD_USAGE_MAX];
+                expected_usage(d, *sp, want, sizeof want);
+                ck_assert_str_eq(cmd_usage(d, *sp, sg, sizeof sg), want);
+            }
+        }
+        /* help shows it, and an extra word's error shows it (a command with a repeat has
+         * no "too many") */
+        char line[300], *t;
+        snprintf(line, sizeof line, "help %s", d->name);
+        ck_assert_int_eq(run(s, line, &t), 0);
+        ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s' in %s", d->name, got, t);
+        free(t);
+    }
+    char *t;
+    ck_assert_int_eq(run(s, "eig lat dr", &t), 1);
+    ck_assert_str_eq(t, "test:1: eig: too many arguments (usage: eig MODEL)\n");
+    free(t);
+    ck_assert_int_eq(run(s, "show model", &t), 1);
+    ck_assert_str_eq(t, "test:1: show: missing argument (usage: show model MODEL)\n");
+    free(t);
+    ck_assert_int_eq(run(s, "show", &t), 1);
+    ck_assert_str_eq(t, "test:1: show: missing argument (usage: show "
+                        "derivatives|model MODEL|vehicle)\n");
+    free(t);
+    session_free(s);
+}
+END_TEST
+
+/* A word for kind (any word: the parser alone, no session). */
+static const char *sample(const struct cmd_argtok *t)
+{
+    return t->eq ? "beta=1" : "x1";
+}
+
+START_TEST(every_form_parses)
+{
+    int forms = 0;
+    for (const struct cmd_desc *const *dp = cmd_commands; *dp; dp++) {
+        char tpl[CMD_TEMPLATE_MAX];
+        cmd_template(*dp, tpl, sizeof tpl);
+        ck_assert_msg(tpl[0] || !(*dp)->args || !*(*dp)->args || (*dp)->subs == NULL,
+                      "%s: template too long", (*dp)->name);
+        struct cmd_form f;
+        char *err = NULL;
+        int k, rc;
+        for (k = 0; (rc = cmd_form_parse(tpl, k, &f, &err)) > 0; k++) {
+            char *w[CMD_FORM_MAX];
+            int n = 0;
+            for (int i = 0; i < f.ntok; i++) {
+                ck_assert_msg(!f.tok[i].kind || cmd_kind_known(f.tok[i].kind),
+                              "%s: unknown kind %s", (*dp)->name, f.tok[i].kind);
+                if (f.tok[i].kind) {
+                    w[n++] = (char *)sample(&f.tok[i]);
+                } else { /* a literal, or choices a|b: the first */
+                    static char lit[CMD_FORM_MAX][48];
+                    snprintf(lit[n], sizeof lit[n], "%.*s", (int)strcspn(f.tok[i].text, "|"),
+                             f.tok[i].text);
+                    w[n] = lit[n];
+                    n++;
+                }
+            }
+            struct cmd_args a;
+            char *perr = NULL;
+            ck_assert_msg(cmd_args_parse(tpl, NULL, n, w, &a, &perr) == 0,
+                          "%s form %d: %s", (*dp)->name, k, perr ? perr : "");
+            ck_assert_int_le(a.n, n); /* a keyword ([tmax T]) is its value's key */
+            forms++;
+        }
+        ck_assert_msg(rc == 0, "%s: %s", (*dp)->name, err ? err : "?");
+    }
+    ck_assert_int_gt(forms, 40);
+}
+END_TEST
+
+/* Parses the words of line (split at spaces) by tpl; returns the status, *a filled, *err
+ * the message (allocated) on failure. */
+static int parse(const char *tpl, const struct session *s, const char *line,
+                 struct cmd_args *a, char **err)
+{
+    static char buf[512];
+    static char *w[CMD_ARGS_MAX];
+    int n = 0;
+    snprintf(buf, sizeof buf, "%s", line);
+    for (char *p = strtok(buf, " "); p; p = strtok(NULL, " "))
+        w[n++] = p;
+    *err = NULL;
+    return cmd_args_parse(tpl, s, n, w, a, err);
+}
+
+/* tpl and line give error want. */
+static void parse_fails(const char *tpl, const char *line, const char *want)
+{
+    struct cmd_args a;
+    char *err;
+    ck_assert_msg(parse(tpl, NULL, line, &a, &err) == -1, "'%s' parsed by '%s'", line, tpl);
+    ck_assert_str_eq(err, want);
+    free(err);
+}
+
+START_TEST(parser_kinds)
+{
+    struct cmd_args a;
+    char *err;
+    /* flags, long spelling */
+    ck_assert_int_eq(parse("[-f] FILE", NULL, "--force x.veh", &a, &err), 0);
+    ck_assert(args_has(&a, "-f"));
+    ck_assert_str_eq(args_str(&a, "FILE"), "x.veh");
+    ck_assert_int_eq(parse("[-f] FILE", NULL, "x.veh", &a, &err), 0);
+    ck_assert(!args_has(&a, "-f"));
+    /* KEY VALUE groups, in any order; the keyword is the value's key */
+    const char *trim = "[v VALUE] [h VALUE] [turn VALUE]";
+    ck_assert_int_eq(parse(trim, NULL, "turn 10 v 100deg", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "turn"), "10");
+    ck_assert_str_eq(args_str(&a, "v"), "100deg");
+    ck_assert_ptr_null(args_str(&a, "h"));
+    ck_assert_int_eq(a.n, 2);
+    double x = 0;
+    struct num_rule r = {.kind = NUM_ANGLE, .name = "v", .si = 1};
+    ck_assert_int_eq(args_num(&a, "v", &r, &x, &err), 1);
+    assert_near(x, 100 * M_PI / 180, 1e-15);
+    ck_assert_int_eq(args_num(&a, "h", &r, &x, &err), 0);
+    ck_assert_int_eq(parse(trim, NULL, "v abc", &a, &err), 0);
+    ck_assert_int_eq(args_num(&a, "v", &r, &x, &err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "abc"));
+    free(err);
+    /* each group once */
+    parse_fails(trim, "v 1 v 2", "unexpected argument 'v'");
+    /* repeats and NAME=VALUE */
+    ck_assert_int_eq(parse("initial MODEL STATE=VALUE... [tmax T]", NULL,
+                           "initial lat beta=1 phi=2 tmax 5", &a, &err), 0);
+    ck_assert_int_eq(args_count(&a, "STATE"), 2);
+    ck_assert_str_eq(args_nth(&a, "STATE", 1), "phi=2");
+    ck_assert_str_eq(args_str(&a, "tmax"), "5");
+    ck_assert_ptr_null(args_nth(&a, "STATE", 2));
+    /* a comma list */
+    ck_assert_int_eq(parse("MODEL [with COMPANION,...]", NULL, "lat with dr,rs", &a, &err), 0);
+    char buf[64];
+    const char *items[4];
+    ck_assert_int_eq(args_list(&a, "with", buf, sizeof buf, items, 4), 2);
+    ck_assert_str_eq(items[0], "dr");
+    ck_assert_str_eq(items[1], "rs");
+    ck_assert_int_eq(args_list(&a, "with", buf, sizeof buf, items, 1), -1);
+    /* the form whose literal takes the word: 'off' is not a FILE named off */
+    ck_assert_int_eq(parse("[-f] FILE | off", NULL, "off", &a, &err), 0);
+    ck_assert_int_eq(a.form, 1);
+    ck_assert(args_has(&a, "off"));
+    ck_assert_int_eq(parse("[-f] FILE | off", NULL, "-f off", &a, &err), 0);
+    ck_assert_int_eq(a.form, 0);
+    ck_assert_str_eq(args_str(&a, "FILE"), "off");
+    /* TEXT takes any word, a literal of the form too */
+    ck_assert_int_eq(parse("[-f] csv FILE COMMAND [TEXT...]", NULL, "csv a.csv load -f x",
+                           &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "COMMAND"), "load");
+    ck_assert_str_eq(args_nth(&a, "TEXT", 0), "-f");
+    ck_assert(!args_has(&a, "-f"));
+    /* choices: the word given */
+    ck_assert_int_eq(parse("step|impulse MODEL", NULL, "impulse lat", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "step|impulse"), "impulse");
+}
+END_TEST
+
+START_TEST(parser_errors)
+{
+    parse_fails("MODEL", "", "missing argument");
+    parse_fails("MODEL", "lat dr", "too many arguments");
+    parse_fails("[-f] FILE", "-x y", "unknown option '-x'");
+    parse_fails("[-f] FILE", "-f", "missing FILE after -f");
+    parse_fails("[-f] FILE | off", "off extra", "too many arguments");
+    parse_fails("[-f] [FILE]", "a b", "too many arguments");
+    parse_fails("[tmax T] [dt DT]", "tmax", "missing argument");
+    parse_fails("MODEL MODE QUANTITY == VALUE", "lat dr zeta <= 1", "unexpected argument '<='");
+}
+END_TEST
+
+/* With a session, kinds are told apart by its names; a word no kind knows is taken as the
+ * first that may stand there (the handler says what is wrong with it). */
+START_TEST(parser_by_names)
+{
+    struct session *s = load("vehicles/bizjet.veh");
+    struct cmd_args a;
+    char *err;
+    const char *hq = "[MODEL] [CLASS] [CATEGORY]";
+    ck_assert_int_eq(parse(hq, s, "B III lat", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
+    ck_assert_str_eq(args_str(&a, "CLASS"), "III");
+    ck_assert_str_eq(args_str(&a, "CATEGORY"), "B");
+    ck_assert_int_eq(parse(hq, s, "nosuch", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "nosuch");
+    /* MODE is one of the modes of the model before it */
+    ck_assert_int_eq(parse("[MODEL] [MODE]", s, "dutch_roll", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "dutch_roll");
+    ck_assert_int_eq(parse("[MODEL] [MODE]", s, "lat dutch_roll", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODE"), "dutch_roll");
+    /* STATE of the model named before */
+    ck_assert_int_eq(parse("MODEL [norm STATE] [MODE]", s, "lat spiral norm phi", &a, &err),
+                     0);
+    ck_assert_str_eq(args_str(&a, "norm"), "phi");
+    ck_assert_str_eq(args_str(&a, "MODE"), "spiral");
+    session_free(s);
+}
+END_TEST
+
+START_TEST(sub_commands)
+{
+    const struct cmd_desc *show = cmd_find("show", NULL), *exp = cmd_find("export", NULL);
+    char *err = NULL;
+    ck_assert_str_eq(cmd_find_sub(show, "model", &err)->name, "model");
+    ck_assert_str_eq(cmd_find_sub(show, "d", &err)->name, "derivatives");
+    ck_assert_ptr_null(cmd_find_sub(show, "nothing", &err));
+    ck_assert_str_eq(err, "unknown item 'nothing'");
+    free(err);
+    err = NULL;
+    ck_assert_ptr_null(cmd_find_sub(show, "vehcle", &err));
+    ck_assert_str_eq(err, "unknown item 'vehcle'; did you mean 'vehicle'?");
+    free(err);
+    err = NULL;
+    ck_assert_ptr_null(cmd_find_sub(exp, "", &err));
+    free(err);
+    err = NULL;
+    ck_assert_ptr_null(cmd_find_sub(cmd_find("eig", NULL), "lat", &err));
+    free(err);
+    char u[CMD_USAGE_MAX];
+    ck_assert_str_eq(cmd_usage(exp, NULL, u, sizeof u),
+                     "export [-f] csv|json FILE COMMAND [TEXT...]");
+    /* completion reads the sub-commands */
+    struct session *s = load("vehicles/bizjet.veh");
+    size_t st;
+    char **c = cmd_complete(s, "show m", 6, &st);
+    ck_assert_ptr_nonnull(c[0]);
+    ck_assert_str_eq(c[0], "model");
+    ck_assert_ptr_null(c[1]);
+    cmd_complete_free(c);
+    c = cmd_complete(s, "export -f ", 10, &st);
+    int csv = 0, json = 0;
+    for (char **p = c; *p; p++)
+        csv |= strcmp(*p, "csv") == 0, json |= strcmp(*p, "json") == 0;
+    ck_assert(csv && json);
+    cmd_complete_free(c);
+    /* and the executor: prefix, flags before it, its words after */
+    char *t;
+    ck_assert_int_eq(run(s, "show veh", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "vehicle bizjet"));
+    free(t);
+    ck_assert_int_eq(run(s, "export xml a.xml modes", &t), 1);
+    ck_assert_str_eq(t, "test:1: export: unknown format 'xml' (usage: export [-f] csv|json FILE "
+                        "COMMAND [TEXT...])\n");
+    free(t);
+    ck_assert_int_eq(run(s, "export -f csv", &t), 1);
+    ck_assert_str_eq(t, "test:1: export: missing argument (usage: export [-f] csv FILE COMMAND "
+                        "[TEXT...])\n");
+    free(t);
+    session_free(s);
+}
+END_TEST
+
+/* A word naming a linearized model marks the session (edits' reports then follow those
+ * models), from what the analysis says it is: by a name-only command (modes) or any other;
+ * other words do not. */
+START_TEST(linearized_named)
+{
+    struct session *s = load("vehicles/f16.veh");
+    char *t;
+    ck_assert_int_eq(run(s, "echo full12; modes lon; show model lon", &t), 0);
+    free(t);
+    ck_assert_int_eq(s->lin_named, 0);
+    ck_assert_int_eq(run(s, "modes lon6", &t), 0);
+    free(t);
+    ck_assert_int_eq(s->lin_named, 1);
+    s->lin_named = 0;
+    ck_assert_int_eq(run(s, "show model full12", &t), 0);
+    free(t);
+    ck_assert_int_eq(s->lin_named, 1);
+    session_free(s);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("args");
+    TCase *tc = tcase_create("args");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, usage_from_template);
+    tcase_add_test(tc, every_form_parses);
+    tcase_add_test(tc, parser_kinds);
+    tcase_add_test(tc, parser_errors);
+    tcase_add_test(tc, parser_by_names);
+    tcase_add_test(tc, sub_commands);
+    tcase_add_test(tc, linearized_named);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
