@@ -301,15 +301,17 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
     const struct cmd_argtok *tk = &f->tok[f->item[it].first + t];
     if (w >= m->argc) {
         fail_at(m, w, 'm');
-        if (m->far == w && m->far_what == 'm' && t > 0 && tk->kind &&
-            f->tok[f->item[it].first + t - 1].text[0] == '-')
-            snprintf(m->far_kind, sizeof m->far_kind, "%s", tk->kind),
-                snprintf(m->far_after, sizeof m->far_after, "%s",
-                         f->tok[f->item[it].first + t - 1].text);
-        else if (m->far == w && m->far_what == 'm' && w > 0 && tk->kind && m->a->n > 0 &&
-                 m->a->v[m->a->n - 1].key[0] == '-' && m->a->v[m->a->n - 1].val[0] == '-')
-            snprintf(m->far_kind, sizeof m->far_kind, "%s", tk->kind),
-                snprintf(m->far_after, sizeof m->far_after, "%s", m->a->v[m->a->n - 1].val);
+        /* a value missing after its keyword ([tmax T]) or after a flag ([-f] FILE) */
+        const char *after = NULL;
+        if (t > 0 && tk->kind && !f->tok[f->item[it].first + t - 1].kind)
+            after = f->tok[f->item[it].first + t - 1].text;
+        else if (t == 0 && tk->kind && m->a->n > 0 && m->a->v[m->a->n - 1].key[0] == '-' &&
+                 m->a->v[m->a->n - 1].val[0] == '-')
+            after = m->a->v[m->a->n - 1].val;
+        if (after && m->far == w && m->far_what == 'm') {
+            snprintf(m->far_kind, sizeof m->far_kind, "%s", tk->kind);
+            snprintf(m->far_after, sizeof m->far_after, "%s", after);
+        }
         return 0;
     }
     const char *word = m->argv[w];
@@ -436,7 +438,7 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
             err_set(err, "unknown option '%s'", argv[w]);
             return -1;
         }
-    if (m.far_what == 'm' && m.far_after[0]) /* tmux's "-f expects an argument" */
+    if (m.far_what == 'm' && m.far_after[0]) /* as tmux's "-f expects an argument" */
         err_set(err, "missing %s after %s", m.far_kind, m.far_after);
     else if (m.far_what == 'm')
         err_set(err, "missing argument");

@@ -271,7 +271,8 @@ START_TEST(parser_errors)
     parse_fails("[-f] FILE", "-f", "missing FILE after -f");
     parse_fails("[-f] FILE | off", "off extra", "too many arguments");
     parse_fails("[-f] [FILE]", "a b", "too many arguments");
-    parse_fails("[tmax T] [dt DT]", "tmax", "missing argument");
+    parse_fails("[tmax T] [dt DT]", "tmax", "missing T after tmax");
+    parse_fails("[tmax T] [dt DT]", "dt 1 tmax", "missing T after tmax");
     parse_fails("MODEL MODE QUANTITY == VALUE", "lat dr zeta <= 1", "unexpected argument '<='");
 }
 END_TEST
