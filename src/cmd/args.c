@@ -222,9 +222,7 @@ const char *cmd_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char
 /* The long spellings of flags: the template says the short one. */
 static const char *const flag_long[][2] = {{"-f", "--force"}, {NULL, NULL}};
 
-/* Whether word w is one of the choices "a|b|c" (or the literal a), a flag also by its long
- * spelling. */
-static int is_choice(const char *choices, const char *w)
+int cmd_arg_literal(const char *choices, const char *w)
 {
     size_t n = strlen(w);
     for (const char *p = choices; *p;) {
@@ -317,7 +315,7 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
     const char *word = m->argv[w];
     struct cmd_kctx x2 = x;
     if (!tk->kind) {
-        if (!is_choice(tk->text, word)) {
+        if (!cmd_arg_literal(tk->text, word)) {
             fail_at(m, w, 'u');
             return 0;
         }
@@ -400,7 +398,7 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
             for (int w = 0; w < argc; w++) {
                 m.reserved[w] = 0;
                 for (int i = 0; i < f->ntok; i++)
-                    if (!f->tok[i].kind && is_choice(f->tok[i].text, argv[w]))
+                    if (!f->tok[i].kind && cmd_arg_literal(f->tok[i].text, argv[w]))
                         m.reserved[w] = known[w] = 1;
             }
             a->n = 0;

@@ -89,6 +89,10 @@ struct cmd_args {
 int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *const *argv,
                    struct cmd_args *a, char **err);
 
+/* Whether word w is the literal or one of the choices of text ("a|b|c"), a flag also by
+ * its long spelling ("--force" for "-f"). */
+int cmd_arg_literal(const char *text, const char *w);
+
 /* The i-th (0-based) word bound to key, or NULL. */
 const char *args_nth(const struct cmd_args *a, const char *key, int i);
 

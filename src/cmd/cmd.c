@@ -159,9 +159,7 @@ static int parse_words(const struct session *s, const struct cmd_desc *d, int n,
             int own = 0;
             for (int k = 0; i < n - 1 && !own && cmd_form_parse(d->args, k, &f, NULL) > 0; k++)
                 for (int t = 0; t < f.ntok && !own; t++)
-                    own = !f.tok[t].kind && (strcmp(f.tok[t].text, words[i]) == 0 ||
-                                             (strcmp(f.tok[t].text, "-f") == 0 &&
-                                              strcmp(words[i], "--force") == 0));
+                    own = !f.tok[t].kind && cmd_arg_literal(f.tok[t].text, words[i]);
             if (!own)
                 break;
             i++;
