@@ -296,7 +296,7 @@ int cmd_sens(struct cmd_ctx *c)
     if (zeros)
         sb_printf(&sb, "%sat 0, so that +10 %% moves nothing (their d/dp is in --json): %s",
                   sb.len ? "; " : "", zlist);
-    if (sb.len)
+    if (sb.len || sb.oom) /* cut short: the result marked failed (res_sbstr) */
         res_add(r, "more", NULL, RES_F_TEXT, res_sbstr(&sb));
     sb_free(&sb);
     return 0;
