@@ -302,7 +302,9 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
         /* a value missing after its keyword ([tmax T]) or after a flag ([-f] FILE) */
         const char *after = NULL;
         if (t > 0 && tk->kind && !f->tok[f->item[it].first + t - 1].kind)
-            after = f->tok[f->item[it].first + t - 1].text;
+            after = strchr(f->tok[f->item[it].first + t - 1].text, '|')
+                        ? m->argv[w - 1] /* a keyword of choices (v|V): the one typed */
+                        : f->tok[f->item[it].first + t - 1].text;
         else if (t == 0 && tk->kind && m->a->n > 0 && m->a->v[m->a->n - 1].key[0] == '-' &&
                  m->a->v[m->a->n - 1].val[0] == '-')
             after = m->a->v[m->a->n - 1].val;
@@ -372,6 +374,7 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
         return -1;
     }
     int minw = -1, maxw = 0;
+    int free_word = 0; /* some form takes a word that follows no keyword (a kind's item) */
     unsigned char known[CMD_ARGS_MAX] = {0}; /* word i is a literal of some form */
     /* first with the words checked against the session's names, then any word a kind; of
      * the forms that fit, the one whose literals took the most words ('record off' is
@@ -391,6 +394,8 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
                 fmin += !f->tok[i].opt;
                 fmax = fmax < 0 || f->tok[i].rep ? -1 : fmax + 1;
             }
+            for (int i = 0; i < f->nitem; i++)
+                free_word |= f->tok[f->item[i].first].kind != NULL;
             if (minw < 0 || fmin < minw)
                 minw = fmin;
             if (maxw >= 0)
@@ -440,8 +445,11 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
         err_set(err, "missing %s after %s", m.far_kind, m.far_after);
     else if (m.far_what == 'm')
         err_set(err, "missing argument");
-    else if (m.far < 0 || m.far >= argc || (m.far_what == 'x' && !known[m.far]))
-        err_set(err, "too many arguments"); /* a keyword given twice is unexpected */
+    else if (m.far < 0 || m.far >= argc ||
+             (m.far_what == 'x' && !known[m.far] && free_word))
+        /* unexpected instead: a keyword given twice, or a word where only keywords may
+         * stand (trim's settings: 'trim q 4') */
+        err_set(err, "too many arguments");
     else
         err_set(err, "unexpected argument '%s'", argv[m.far]);
     return -1;

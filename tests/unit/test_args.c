@@ -260,6 +260,10 @@ START_TEST(parser_kinds)
     /* choices: the word given */
     ck_assert_int_eq(parse("step|impulse MODEL", NULL, "impulse lat", &a, &err), 0);
     ck_assert_str_eq(args_str(&a, "step|impulse"), "impulse");
+    /* a keyword of choices binds its value to the choices, in any case the user types */
+    ck_assert_int_eq(parse("[v|V SPEED] [h ALT]", NULL, "h 10 V 120", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "v|V"), "120");
+    ck_assert_str_eq(args_str(&a, "h"), "10");
 }
 END_TEST
 
@@ -273,6 +277,11 @@ START_TEST(parser_errors)
     parse_fails("[-f] [FILE]", "a b", "too many arguments");
     parse_fails("[tmax T] [dt DT]", "tmax", "missing T after tmax");
     parse_fails("[tmax T] [dt DT]", "dt 1 tmax", "missing T after tmax");
+    /* a keyword of choices: the one the user typed */
+    parse_fails("[v|V SPEED] [h ALT]", "h 1 V", "missing SPEED after V");
+    /* where only keywords may stand, a word that is none is unexpected, not extra */
+    parse_fails("[v|V SPEED] [h ALT]", "q 4", "unexpected argument 'q'");
+    parse_fails("[v|V SPEED] [h ALT]", "h 1 q 4", "unexpected argument 'q'");
     parse_fails("MODEL MODE QUANTITY == VALUE", "lat dr zeta <= 1", "unexpected argument '<='");
 }
 END_TEST
