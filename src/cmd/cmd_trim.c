@@ -102,28 +102,27 @@ static int extrapolated(struct cmd_ctx *c, struct res *r, const struct rigid_mod
 }
 
 /* The trim condition of 'trim' and 'linearize': the vehicle's ([flight] V, [trim] h, gamma,
- * beta, turn; lin_condition) with the settings "[V SPEED] [h ALT] [gamma DEG] [beta DEG]
- * [turn RATE | bank DEG]" of argv over it, as the request *rq of trim_solve: TRIM_BANK when
- * a bank is given, else TRIM_AUTO (the vehicle's rule: a turn where the rate is not 0, a
- * sideslip where beta is not, else straight); *turn_given 1 when a turn rate was given.
- * 0, or -1 with c->err (trim_kind's when a turn has a sideslip). */
-static int condition(struct cmd_ctx *c, const char *usage, struct trim_request *rq,
-                     int *turn_given)
+ * beta, turn; lin_condition) with the settings the words gave (their template: V, h, gamma,
+ * beta, turn, bank) over it, as the request *rq of trim_solve: TRIM_BANK when a bank is
+ * given, else TRIM_AUTO (the vehicle's rule: a turn where the rate is not 0, a sideslip
+ * where beta is not, else straight); *turn_given 1 when a turn rate was given. The numbers
+ * are read in the order typed, so the first bad one is told. 0, or -1 with c->err
+ * (trim_kind's when a turn has a sideslip). */
+static int condition(struct cmd_ctx *c, struct trim_request *rq, int *turn_given)
 {
     const struct vehicle *v = c->s->veh;
+    const struct cmd_args *a = c->args;
     memset(rq, 0, sizeof *rq);
     lin_condition(v, &rq->at, &rq->turn, &rq->beta);
     rq->kind = TRIM_AUTO;
     *turn_given = 0;
     int nturn = 0;
-    if (c->argc % 2)
-        return cmd_fail(c, "usage: %s", usage);
-    for (int i = 0; i < c->argc; i += 2) {
-        const char *k = c->argv[i];
+    for (int i = 0; i < a->n; i++) {
+        const char *k = strcmp(a->v[i].key, "v|V") == 0 ? "V" : a->v[i].key;
         double x = 0;
-        if (number(c, k, c->argv[i + 1], &x))
+        if (number(c, k, a->v[i].val, &x))
             return -1;
-        if (strcmp(k, "V") == 0 || strcmp(k, "v") == 0) /* v: templates spell literals lower case */
+        if (strcmp(k, "V") == 0)
             rq->at.V = x;
         else if (strcmp(k, "h") == 0)
             rq->at.h = x;
@@ -133,10 +132,8 @@ static int condition(struct cmd_ctx *c, const char *usage, struct trim_request *
             rq->beta = x / R2D;
         else if (strcmp(k, "turn") == 0)
             rq->turn = x / R2D, *turn_given = 1, nturn++;
-        else if (strcmp(k, "bank") == 0)
+        else /* bank */
             rq->bank = x / R2D, rq->kind = TRIM_BANK, nturn++;
-        else
-            return cmd_fail(c, "unknown setting '%s' (V, h, gamma, beta, turn or bank)", k);
     }
     if (nturn > 1)
         return cmd_fail(c, "turn and bank are alternatives: give the turn rate or the bank");
@@ -187,8 +184,7 @@ int cmd_trim(struct cmd_ctx *c)
     const struct vehicle *v = c->s->veh;
     struct trim_request rq;
     int turn_given;
-    if (condition(c, "trim [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]", &rq,
-                  &turn_given))
+    if (condition(c, &rq, &turn_given))
         return -1;
     if (turn_given && rq.turn == 0 && rq.beta == 0)
         rq.kind = TRIM_TURN; /* 'trim turn 0': the six equations and the turn's report */
@@ -477,7 +473,7 @@ static void linearize_lines(const struct cmd_ctx *c, struct res *r,
         struct strbuf sb = {0};
         roots_line(&sb, mine[k]->name, k ? "stability axes" : "body axes", &ms[k]);
         if (k && rm->tabulated)
-            sb_printf(&sb, c->argc ? " (the tabulated vehicle's %s is that at its own condition)"
+            sb_printf(&sb, c->args->n ? " (the tabulated vehicle's %s is that at its own condition)"
                                    : " (the vehicle's %s model: this linearization)",
                       mine[k]->name);
         else if (k && isnan(diff[k]))
@@ -500,10 +496,9 @@ static void linearize_lines(const struct cmd_ctx *c, struct res *r,
 int cmd_linearize(struct cmd_ctx *c)
 {
     const struct vehicle *v = c->s->veh;
-    static const char usage[] = "linearize [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]";
     struct trim_request rq;
     int turn_given;
-    if (condition(c, usage, &rq, &turn_given))
+    if (condition(c, &rq, &turn_given))
         return -1;
     const struct trim_spec sp = rq.at;
     struct rigid_model rm;
@@ -577,10 +572,7 @@ int cmd_linearize(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_trim = {
     .name = "trim",
-    .min_args = 0,
-    .max_args = 12,
-    .args = "[v VALUE] [h VALUE] [gamma VALUE] [beta VALUE] [turn VALUE] [bank VALUE]",
-    .usage = "trim [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]",
+    .args = "[v|V SPEED] [h ALT] [gamma A] [beta A] [turn RATE] [bank A]",
     .summary = "Trim the nonlinear model of a coefficient or tabulated vehicle in straight "
                "flight, a steady sideslip or a coordinated turn (the session is unchanged).",
     .help = "The coefficient sections taken as a nonlinear build-up about the reference\n"
@@ -590,13 +582,14 @@ const struct cmd_desc cmd_desc_trim = {
             "engine power the throttle commands, %: with a power lag, the state pow at its\n"
             "equilibrium) and 'extrapolated', the table variables the trim needs beyond\n"
             "their breakpoints.\n"
-            "V (the vehicle's speed unit), h (its length unit), gamma (the climb angle, deg\n"
-            "unless suffixed rad), beta and turn default to the vehicle's flight condition,\n"
-            "[flight] V and [trim] h, gamma, beta, turn (0 unless set: level at sea level).\n"
-            "beta DEG (turn 0) trims a steady straight sideslip: the bank, alpha, dE, dA, dR\n"
+            "V or v (the vehicle's speed unit), h (its length unit), gamma (the climb angle;\n"
+            "an angle A is in deg unless suffixed rad), beta and turn default to the\n"
+            "vehicle's flight condition, [flight] V and [trim] h, gamma, beta, turn (0\n"
+            "unless set: level at sea level).\n"
+            "beta A (turn 0) trims a steady straight sideslip: the bank, alpha, dE, dA, dR\n"
             "and thrust from the six equations, the body rates 0 (doc/theory.md §7).\n"
             "turn RATE (deg/s unless suffixed rad/s; positive to the right) trims a steady\n"
-            "coordinated turn (bank DEG instead: the turn that banks the body axes so): alpha, beta, dE, dA, dR and thrust from all six force and\n"
+            "coordinated turn (bank A instead: the turn that banks the body axes so): alpha, beta, dE, dA, dR and thrust from all six force and\n"
             "moment equations, the bank from Stevens & Lewis's turn-coordination constraint\n"
             "(no side force: the ball centred), p, q, r from the turn rate and the Euler\n"
             "angles (doc/theory.md §7); it reports the bank phi, the load factor n\n"
@@ -625,10 +618,7 @@ const struct cmd_desc cmd_desc_trim = {
 
 const struct cmd_desc cmd_desc_linearize = {
     .name = "linearize",
-    .min_args = 0,
-    .max_args = 12,
-    .args = "[v VALUE] [h VALUE] [gamma VALUE] [beta VALUE] [turn VALUE] [bank VALUE]",
-    .usage = "linearize [V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE | bank DEG]",
+    .args = "[v|V SPEED] [h ALT] [gamma A] [beta A] [turn RATE] [bank A]",
     .summary = "Linearize the nonlinear model about a trim (straight, a sideslip or a "
                "coordinated turn): full12, lon and lat roots, coupling, difference from the "
                "analytic models.",

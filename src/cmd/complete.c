@@ -419,6 +419,10 @@ static const struct kind kinds[] = {
     {"T", NULL, NULL, 0},
     {"DT", NULL, NULL, 0},
     {"TOL", NULL, NULL, 0},
+    {"SPEED", NULL, NULL, 0},
+    {"ALT", NULL, NULL, 0},
+    {"A", NULL, NULL, 0}, /* an angle: deg unless suffixed rad */
+    {"RATE", NULL, NULL, 0},
     {"N", NULL, NULL, 0},
     {"TEXT", NULL, NULL, 0},
     {NULL, NULL, NULL, 0},

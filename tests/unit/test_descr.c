@@ -75,6 +75,10 @@ static const struct {
     {"T", "10", NULL, NULL},
     {"DT", "0.1", NULL, NULL},
     {"TOL", "0.01", NULL, NULL},
+    {"SPEED", "110", NULL, NULL},
+    {"ALT", "1000", NULL, NULL},
+    {"A", "3", NULL, NULL},
+    {"RATE", "5", NULL, NULL},
     {"N", "11", NULL, NULL},
     {"TEXT", "hello", NULL, NULL},
 };
