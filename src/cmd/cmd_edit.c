@@ -371,16 +371,10 @@ static int commit(struct cmd_ctx *c, struct vehicle *nv, int push, int verbose,
             vehicle_free(nv);
             return cmd_fail(c, "out of memory");
         }
-        if (s->edit_pos >= s->edit_cap) {
-            int cap = s->edit_cap ? s->edit_cap * 2 : 16;
-            struct edit *ne = realloc(s->edits, sizeof *ne * (size_t)cap);
-            if (!ne) {
-                free(e.ch);
-                vehicle_free(nv);
-                return cmd_fail(c, "out of memory");
-            }
-            s->edits = ne;
-            s->edit_cap = cap;
+        if (session_edit_reserve(s)) {
+            free(e.ch);
+            vehicle_free(nv);
+            return cmd_fail(c, "out of memory");
         }
     }
     char *err = NULL;
@@ -420,22 +414,8 @@ static int commit(struct cmd_ctx *c, struct vehicle *nv, int push, int verbose,
     /* the analysis before this edit, for plot splane's hollow markers */
     memcpy(s->before, s->spare, sizeof *s->before);
     s->has_before = 1;
-    if (push) {
-        for (int i = s->edit_pos; i < s->nedits; i++)
-            free(s->edits[i].ch);
-        if (s->saved_pos > s->edit_pos)
-            s->saved_pos = -1; /* the saved state can no longer be reached by undo/redo */
-        if (s->edit_pos == SESSION_MAX_UNDO) {
-            /* the log is full: the oldest edit goes (with the saved state, if it was that) */
-            free(s->edits[0].ch);
-            memmove(s->edits, s->edits + 1, sizeof *s->edits * (size_t)(SESSION_MAX_UNDO - 1));
-            s->edit_pos--;
-            s->saved_pos = s->saved_pos > 0 ? s->saved_pos - 1 : -1;
-            s->undo_dropped++;
-        }
-        s->edits[s->edit_pos++] = e;
-        s->nedits = s->edit_pos;
-    }
+    if (push)
+        session_edit_push(s, &e);
     return 0;
 }
 
@@ -767,13 +747,13 @@ int cmd_undo(struct cmd_ctx *c)
     int verbose;
     if (verbose_only(c, &verbose))
         return -1;
-    if (s->edit_pos == 0 && s->undo_dropped)
+    const struct edit *e = session_undo_next(s);
+    if (!e && session_undo_dropped(s))
         return cmd_fail(c, "nothing more to undo: the history keeps the last %d edits (%ld "
                            "older ones dropped; 'reset' goes back to the file as loaded)",
-                        SESSION_MAX_UNDO, s->undo_dropped);
-    if (s->edit_pos == 0)
+                        SESSION_MAX_UNDO, session_undo_dropped(s));
+    if (!e)
         return cmd_fail(c, "nothing to undo");
-    const struct edit *e = &s->edits[s->edit_pos - 1];
     struct vehicle *nv = apply(s->veh, e, 0);
     if (!nv)
         return cmd_fail(c, "out of memory");
@@ -781,10 +761,11 @@ int cmd_undo(struct cmd_ctx *c)
         vehicle_free(nv);
         return -1;
     }
-    struct tail t = {.add = reverted_tail, .e = e, .forward = 0, .more = s->edit_pos - 1};
+    struct tail t = {.add = reverted_tail, .e = e, .forward = 0,
+                     .more = session_undo_count(s) - 1};
     int rc = commit(c, nv, 0, verbose, &t);
     if (rc == 0)
-        s->edit_pos--;
+        session_undo_step(s);
     return rc;
 }
 
@@ -794,9 +775,9 @@ int cmd_redo(struct cmd_ctx *c)
     int verbose;
     if (verbose_only(c, &verbose))
         return -1;
-    if (s->edit_pos >= s->nedits)
+    const struct edit *e = session_redo_next(s);
+    if (!e)
         return cmd_fail(c, "nothing to redo");
-    const struct edit *e = &s->edits[s->edit_pos];
     struct vehicle *nv = apply(s->veh, e, 1);
     if (!nv)
         return cmd_fail(c, "out of memory");
@@ -805,10 +786,10 @@ int cmd_redo(struct cmd_ctx *c)
         return -1;
     }
     struct tail t = {.add = reverted_tail, .e = e, .forward = 1,
-                     .more = s->nedits - s->edit_pos - 1};
+                     .more = session_redo_count(s) - 1};
     int rc = commit(c, nv, 0, verbose, &t);
     if (rc == 0)
-        s->edit_pos++;
+        session_redo_step(s);
     return rc;
 }
 

@@ -115,7 +115,7 @@ static int save_locked(struct cmd_ctx *c, const char *path, int force)
     }
     /* 'save FILE' to another file makes FILE the session's file */
     session_set_file(s, back, text, np);
-    s->saved_pos = s->edit_pos;
+    session_mark_saved(s);
     return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 struct strbuf;
+struct session_log;
 
 /* One parameter changed by an edit. */
 struct edit_change {
@@ -57,10 +58,8 @@ struct session {
     char *base_text;          /* that file's text, for save with the same layout */
     char *save_path;          /* where 'save' without FILE writes (the loaded file) */
     struct vehfile_ident file_id; /* save_path as last loaded or saved (changes elsewhere) */
-    struct edit *edits;       /* undo log: edits[0..nedits-1], the first edit_pos applied */
-    int nedits, edit_pos, edit_cap;
-    int saved_pos;            /* edit_pos of the last load or save, -1 if out of reach */
-    long undo_dropped;        /* edits dropped from the front of the log (SESSION_MAX_UNDO) */
+    struct session_log *log;  /* the undo log, private to session.c: read and changed only
+                               * through the session_edit_* and session_undo_* functions */
     FILE *record;             /* 'record FILE': the journal being written, or NULL */
     char *record_path;
     int source_depth;         /* nesting of 'source' */
@@ -77,8 +76,41 @@ struct session {
  * to, taking ownership and freeing the previous ones. */
 void session_set_file(struct session *s, struct vehicle *base, char *text, char *path);
 
-/* Forgets the undo log (after a load). */
+/* Forgets the undo log (after a load): nothing to undo or redo, and the vehicle is as
+ * last loaded or saved. */
 void session_clear_edits(struct session *s);
+
+/* Makes room in the undo log for one more edit, so that session_edit_push cannot fail
+ * (a command reserves before it changes anything). Returns 0, or -1 when out of memory
+ * (the log as it was). */
+int session_edit_reserve(struct session *s);
+
+/* Records e as the newest edit (after session_edit_reserve), taking ownership of e->ch:
+ * what could be redone is dropped, and when the log holds SESSION_MAX_UNDO edits the
+ * oldest goes (session_undo_dropped counts it). Cannot fail. */
+void session_edit_push(struct session *s, const struct edit *e);
+
+/* The edit 'undo' would take back, or NULL when there is none; it stays the session's. */
+const struct edit *session_undo_next(const struct session *s);
+/* The edit 'redo' would make again, or NULL when there is none. */
+const struct edit *session_redo_next(const struct session *s);
+
+/* Moves the log's position one edit back (after session_undo_next's edit was undone) or
+ * forward (after session_redo_next's was redone); nothing when there is no such edit. */
+void session_undo_step(struct session *s);
+void session_redo_step(struct session *s);
+
+/* How many edits 'undo' can take back, and how many 'redo' can make again. */
+int session_undo_count(const struct session *s);
+int session_redo_count(const struct session *s);
+
+/* How many edits were dropped from the front of the log (SESSION_MAX_UNDO) since the
+ * load. */
+long session_undo_dropped(const struct session *s);
+
+/* Records that the vehicle as it is now was saved (session_dirty is 0 until the next
+ * edit, undo or redo). */
+void session_mark_saved(struct session *s);
 
 /* Whether the vehicle differs from what was last loaded or saved. */
 int session_dirty(const struct session *s);

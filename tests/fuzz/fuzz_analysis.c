@@ -182,7 +182,7 @@ static void run_line(struct session *s, struct out *o, const char *line, int lin
     struct vehicle *before = s->veh ? vehicle_clone(s->veh) : NULL;
     if (s->veh && !before)
         abort();
-    int nedits = s->nedits, pos = s->edit_pos;
+    int nundo = session_undo_count(s), nredo = session_redo_count(s);
     char where[32];
     snprintf(where, sizeof where, "fuzz:%d", lineno);
     int rc = cmd_exec_line(s, line, where, o);
@@ -190,11 +190,11 @@ static void run_line(struct session *s, struct out *o, const char *line, int lin
     FUZZ_CHECK(!s->veh == !s->orig && !s->veh == !s->base && !s->veh == !s->base_text &&
                    !s->veh == !s->save_path,
                "vehicle, orig, base and its file not set together");
-    FUZZ_CHECK(s->edit_pos >= 0 && s->edit_pos <= s->nedits, "undo position outside the log");
+    FUZZ_CHECK(session_undo_count(s) >= 0 && session_redo_count(s) >= 0, "undo position outside the log");
     if (before && (!edit || rc == 1)) {
         FUZZ_CHECK(s->veh && same_numbers(before, s->veh),
                    "a command that is not an edit, or a failed edit, changed the vehicle");
-        FUZZ_CHECK(s->nedits == nedits && s->edit_pos == pos,
+        FUZZ_CHECK(session_undo_count(s) == nundo && session_redo_count(s) == nredo,
                    "a command that is not an edit, or a failed edit, changed the undo log");
     }
     vehicle_free(before);

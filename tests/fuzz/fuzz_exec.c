@@ -200,7 +200,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_CHECK(!s->veh == !s->orig && !s->veh == !s->base && !s->veh == !s->base_text &&
                        !s->veh == !s->save_path,
                    "vehicle, orig, base and its file not set together");
-        FUZZ_CHECK(s->edit_pos >= 0 && s->edit_pos <= s->nedits, "undo position outside the log");
+        FUZZ_CHECK(session_undo_count(s) >= 0 && session_redo_count(s) >= 0, "undo position outside the log");
         FUZZ_CHECK(s->source_depth == 0, "source depth not unwound");
     }
     session_free(s);
