@@ -17,6 +17,7 @@ libsplane_a_SOURCES = \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/modes.c src/core/modes.h \
 	src/core/track.c src/core/track.h \
+	src/core/analysis_diff.c src/core/analysis_diff.h \
 	src/core/sweep.c src/core/sweep.h src/core/sens.c src/core/sens.h \
 	src/core/analysis.c src/core/analysis.h \
 	src/core/interrupt.c src/core/interrupt.h \

@@ -3,7 +3,7 @@
 #include "config.h"
 
 #include "cmd/handlers.h"
-#include "core/track.h"
+#include "core/analysis_diff.h"
 #include "io/numparse.h"
 #include "io/vehwrite.h"
 
@@ -31,15 +31,6 @@ static int diff_vehicles(const struct vehicle *a, const struct vehicle *b, struc
     return 0;
 }
 
-/* Whether mode m moved from o: zeta or wn by more than a relative 1e-9. */
-static int mode_moved(const struct mode *o, const struct mode *m)
-{
-    double dz = fabs(m->m.zeta - o->m.zeta), dw = fabs(m->m.wn - o->m.wn);
-    int zmoved = isfinite(dz) ? dz > 1e-9 * fmax(fabs(o->m.zeta), 1e-12) : 0;
-    int wmoved = dw > 1e-9 * fmax(o->m.wn, 1e-12);
-    return zmoved || wmoved;
-}
-
 /* The root of a mode as text: "ζ 0.08316, ωn 1.39" for a pair, "λ -1.2" for a real root. */
 static const char *root_text(char *buf, size_t len, const struct mode *m)
 {
@@ -64,7 +55,6 @@ struct report {
     int verbose;             /* 1: the approximations' modes in text too */
     int hidden;              /* entries of approximations text leaves out */
     int hidden_lin;          /* of them, entries of linearized models */
-    int cur_lin;             /* 1 while the model reported is a linearized one */
     int oom;                 /* 1: a text table or line could not be allocated */
 };
 
@@ -104,15 +94,14 @@ static struct res *moved_table(int pairs)
     return t;
 }
 
-/* One mode followed from o to m (same kind): a JSON entry ("from" when its name changed),
+/* A moved mode (d: ADIFF_MOVED, of model): a JSON entry ("from" when its name changed),
  * and a row of the text table when shown (full models, or verbose), with a line "lat: new
  * was old" when renamed. */
-static void report_one(struct report *rp, const char *model, int full, const struct mode *o,
-                       const struct mode *m)
+static void report_one(struct report *rp, const char *model, const struct adiff_mode *d)
 {
+    const struct mode *o = d->from[0], *m = d->to[0];
+    int full = d->full;
     int renamed = strcmp(o->name, m->name) != 0;
-    if (!renamed && !mode_moved(o, m))
-        return;
     struct res *j = res_push(rp->moved, res_rec());
     if (j) {
         res_add(j, "model", NULL, 0, res_str(model));
@@ -128,7 +117,7 @@ static void report_one(struct report *rp, const char *model, int full, const str
     }
     if (!full && !rp->verbose) {
         rp->hidden++;
-        rp->hidden_lin += rp->cur_lin;
+        rp->hidden_lin += d->linear;
         return;
     }
     if (renamed) {
@@ -176,10 +165,12 @@ static struct res *num_pair(double a, const struct mode *b)
 
 /* A pair o that split into the real roots m1, m2 ("dutch_roll → split into two real
  * roots"), or (merge) the real roots o, o2 that met in the pair m1 ("roll + spiral →
- * roll_spiral"): JSON entry with change "split" or "merge", and a text line when shown. */
-static void report_change(struct report *rp, const char *model, int full, const struct mode *o,
-                          const struct mode *o2, const struct mode *m1, const struct mode *m2)
+ * roll_spiral") (d: ADIFF_SPLIT or ADIFF_MERGE, of model): JSON entry with change "split"
+ * or "merge", and a text line when shown. */
+static void report_change(struct report *rp, const char *model, const struct adiff_mode *d)
 {
+    const struct mode *o = d->from[0], *o2 = d->from[1], *m1 = d->to[0], *m2 = d->to[1];
+    int full = d->full;
     char t1[64], t2[64], t3[64], line[512];
     struct res *j = res_push(rp->moved, res_rec());
     if (j) {
@@ -202,7 +193,7 @@ static void report_change(struct report *rp, const char *model, int full, const 
     }
     if (!full && !rp->verbose) {
         rp->hidden++;
-        rp->hidden_lin += rp->cur_lin;
+        rp->hidden_lin += d->linear;
         return;
     }
     if (o2)
@@ -219,71 +210,29 @@ static void report_change(struct report *rp, const char *model, int full, const 
         rp->oom = 1;
 }
 
-/* The modes of one model that moved from old (mo, ms) to new (mn, mn_modes), each old
- * root followed to its new place by continuity (core/track.c), in the new modes' order;
- * full: whether mn is a full model (not an approximation). */
-static void report_model(struct report *rp, const struct model *mo, const struct modes *ms_old,
-                         const struct model *mn, const struct modes *ms, int full)
-{
-    struct mode_track tr;
-    char *err = NULL;
-    if (mo->n == mn->n && memcmp(mo->a, mn->a, sizeof mo->a[0] * (size_t)(mo->n * mo->n)) == 0)
-        return; /* the same state matrix: the same roots, nothing moved (and nothing to track) */
-    int st = track_modes(mo, ms_old, mn, ms, &tr, &err);
-    free(err);
-    if (st == NUM_ENOMEM) {
-        rp->oom = 1; /* the moved modes would be left out: the result is not shown */
-        return;
-    }
-    if (st) {
-        /* models of other states (cannot follow the roots): by name */
-        for (int i = 0; i < ms->n; i++) {
-            const struct mode *o = modes_find(ms_old, ms->mode[i].name);
-            if (o && o->oscillatory == ms->mode[i].oscillatory)
-                report_one(rp, mn->name, full, o, &ms->mode[i]);
-        }
-        return;
-    }
-    for (int i = 0; i < ms->n; i++) {
-        int from[MODEL_MAX_N], nf = 0, split = -1;
-        for (int k = 0; k < tr.n; k++)
-            if (tr.to[k][0] == i || tr.to[k][1] == i)
-                from[nf++] = k;
-        if (nf == 1 && tr.to[from[0]][1] >= 0)
-            split = from[0];
-        if (split >= 0) {
-            /* reported once, at the first of its two real roots */
-            int j = tr.to[split][0] == i ? tr.to[split][1] : tr.to[split][0];
-            if (j > i)
-                report_change(rp, mn->name, full, &ms_old->mode[split], NULL, &ms->mode[i],
-                              &ms->mode[j]);
-        } else if (nf == 2) {
-            report_change(rp, mn->name, full, &ms_old->mode[from[0]], &ms_old->mode[from[1]],
-                          &ms->mode[i], NULL);
-        } else if (nf == 1) {
-            report_one(rp, mn->name, full, &ms_old->mode[from[0]], &ms->mode[i]);
-        }
-    }
-}
-
 /* Adds to c->result the modes that moved between the analysis old (the session's) and an
- * (the edited vehicle's, about to be the session's): JSON "moved" (every
- * model) and "available" / "unavailable"; text one line per moved mode of the full models
- * (approximations too when verbose, else a count of them), and the models the edit made
- * available or took away. lin 0: the linearized models full12, lon6, lat6 are left out
- * (both analyses need not have them: commit). */
+ * (the edited vehicle's, about to be the session's), as core/analysis_diff.h finds them:
+ * JSON "moved" (every model) and "available" / "unavailable"; text one line per moved mode
+ * of the full models (approximations too when verbose, else a count of them), and the
+ * models the edit made available or took away. lin 0: the linearized models full12, lon6,
+ * lat6 are left out (both analyses need not have them: commit). */
 static void report_moved(struct cmd_ctx *c, const struct analysis *old,
                          const struct analysis *an, int verbose, int lin)
 {
+    struct analysis_diff *d = malloc(sizeof *d);
+    if (!d) {
+        c->result->failed = 1; /* the moved modes would be left out: the result is not shown */
+        return;
+    }
     struct report rp = {.moved = res_list(), .verbose = verbose};
-    for (int k = 0; k < an->n; k++) {
-        if (an->linear[k] && !lin)
-            continue;
-        int ko = analysis_find(old, an->model[k].name);
-        rp.cur_lin = an->linear[k];
-        if (ko >= 0)
-            report_model(&rp, &old->model[ko], &old->modes[ko], &an->model[k], &an->modes[k],
-                         analysis_parent(an, k) < 0 && !an->linear[k]);
+    if (analysis_diff_modes(old, an, lin, d))
+        rp.oom = 1; /* the moved modes would be left out: the result is not shown */
+    for (int i = 0; i < d->n; i++) {
+        const struct adiff_mode *e = &d->mode[i];
+        if (e->kind == ADIFF_MOVED)
+            report_one(&rp, an->model[e->model].name, e);
+        else
+            report_change(&rp, an->model[e->model].name, e);
     }
     res_add(c->result, "moved", NULL, RES_F_JSON, rp.moved);
     if (rp.oom)
@@ -303,19 +252,18 @@ static void report_moved(struct cmd_ctx *c, const struct analysis *old,
     }
     /* models the edit made available, or took away */
     for (int pass = 0; pass < 2; pass++) {
-        const struct analysis *x = pass ? old : an, *y = pass ? an : old;
+        const struct analysis *x = pass ? old : an;
+        const int *ks = pass ? d->removed : d->added;
         const char *what = pass ? "unavailable" : "available";
         struct strbuf sb = {0};
         struct res *names = NULL;
         const char *gone[ANALYSIS_MAX_MODELS];
-        int ng = 0;
-        for (int k = 0; k < x->n; k++) {
-            if (analysis_find(y, x->model[k].name) >= 0 || (x->linear[k] && !lin))
-                continue;
+        int ng = pass ? d->nremoved : d->nadded;
+        for (int i = 0; i < ng; i++) {
             if (!names)
                 names = res_list();
-            res_push(names, res_str(x->model[k].name));
-            gone[ng++] = x->model[k].name;
+            res_push(names, res_str(x->model[ks[i]].name));
+            gone[i] = x->model[ks[i]].name;
         }
         /* models gone for one reason (full12, lon6, lat6 without a trim) share it */
         for (int i = 0; i < ng; i++) {
@@ -334,6 +282,7 @@ static void report_moved(struct cmd_ctx *c, const struct analysis *old,
         }
         sb_free(&sb);
     }
+    free(d);
 }
 
 /* What a command adds to its result after the moved modes (say_reverted's changes, set's
@@ -352,9 +301,8 @@ static void add_note_tail(struct cmd_ctx *c, const struct tail *t)
         res_add(c->result, "note", NULL, 0, res_str(t->note));
 }
 
-enum reach { REACH_NONE, REACH_LITERAL, REACH_FULL };
-static enum reach edit_reach(const struct analysis *old, const struct analysis *an, char *lits,
-                             size_t len);
+static enum adiff_reach edit_reach(const struct analysis *old, const struct analysis *an,
+                                   char *lits, size_t len);
 
 /* Makes nv the session's vehicle; when push, records the edit for undo (dropping any redo).
  * Reports the moved modes into c->result (approximations in text when verbose), then what
@@ -394,7 +342,7 @@ static int commit(struct cmd_ctx *c, struct vehicle *nv, int push, int verbose,
               s->an->lin_avail != s->spare->lin_avail;
     char lits[160];
     if (!lin)
-        lin = edit_reach(s->an, s->spare, lits, sizeof lits) == REACH_NONE;
+        lin = edit_reach(s->an, s->spare, lits, sizeof lits) == ADIFF_REACH_NONE;
     if (lin && (analysis_complete(s->veh, s->an, &err) || analysis_complete(nv, s->spare, &err))) {
         free(e.ch);
         vehicle_free(nv);
@@ -484,49 +432,19 @@ static const struct param *settable(struct cmd_ctx *c, const char *name)
     return p;
 }
 
-/* Whether model a (of analysis x) and model b have the same matrices. */
-static int same_model(const struct model *a, const struct model *b)
+/* What an edit from analysis old to an reaches (analysis_diff_reach), with the names of
+ * the approximations it changes into lits (", "-separated, as many as fit in len). */
+static enum adiff_reach edit_reach(const struct analysis *old, const struct analysis *an,
+                                   char *lits, size_t len)
 {
-    if (a->n != b->n || a->m != b->m)
-        return 0;
-    for (int i = 0; i < a->n * a->n; i++)
-        if (a->a[i] != b->a[i])
-            return 0;
-    for (int i = 0; i < a->n * a->m; i++)
-        if (a->b[i] != b->b[i])
-            return 0;
-    return 1;
-}
-
-/* What an edit from analysis old to an changes: REACH_FULL when a full model (lat, lon, a
- * state space, a prime-system twin; the linearized ones when both analyses have them)
- * changes, appears or goes; REACH_LITERAL when only
- * approximations do, whose names then go to lits (", "-separated); REACH_NONE when no
- * model changes. Every approximation but the literal formulas is computed from a full
- * model, so REACH_LITERAL means: the full models do not depend on the edit. */
-static enum reach edit_reach(const struct analysis *old, const struct analysis *an, char *lits,
-                             size_t len)
-{
-    enum reach r = REACH_NONE;
+    const char *names[2 * ANALYSIS_MAX_MODELS];
+    int n;
+    enum adiff_reach r = analysis_diff_reach(old, an, names, 2 * ANALYSIS_MAX_MODELS, &n);
     size_t used = 0;
     lits[0] = 0;
-    int lin = !old->lin_pending && !an->lin_pending; /* both have the linearized models */
-    for (int pass = 0; pass < 2; pass++) {
-        const struct analysis *x = pass ? old : an, *y = pass ? an : old;
-        for (int k = 0; k < x->n; k++) {
-            if (x->linear[k] && !lin)
-                continue;
-            int ky = analysis_find(y, x->model[k].name);
-            if (ky >= 0 && (pass || same_model(&x->model[k], &y->model[ky])))
-                continue;
-            if (x->parent[k][0] == 0)
-                return REACH_FULL;
-            r = REACH_LITERAL;
-            if (used + strlen(x->model[k].name) + 3 < len)
-                used += (size_t)snprintf(lits + used, len - used, "%s%s", used ? ", " : "",
-                                         x->model[k].name);
-        }
-    }
+    for (int i = 0; i < n; i++)
+        if (used + strlen(names[i]) + 3 < len)
+            used += (size_t)snprintf(lits + used, len - used, "%s%s", used ? ", " : "", names[i]);
     return r;
 }
 
@@ -561,8 +479,8 @@ static int check_reach(struct cmd_ctx *c, const struct param *p, const struct ve
         return -1;
     }
     *built = 1; /* the commit takes it from s->spare */
-    enum reach r = edit_reach(s->an, s->spare, lits, sizeof lits);
-    if (r != REACH_FULL && (s->an->lin_pending || s->spare->lin_pending)) {
+    enum adiff_reach r = edit_reach(s->an, s->spare, lits, sizeof lits);
+    if (r != ADIFF_REACH_FULL && (s->an->lin_pending || s->spare->lin_pending)) {
         /* the models left out may be the ones it moves ([trim] h, turn): built to decide */
         if (analysis_complete(s->veh, s->an, &err) || analysis_complete(nv, s->spare, &err)) {
             cmd_fail(c, "%s", err);
@@ -572,7 +490,7 @@ static int check_reach(struct cmd_ctx *c, const struct param *p, const struct ve
         r = edit_reach(s->an, s->spare, lits, sizeof lits);
     }
     ss_sections(s->veh, ss, sizeof ss);
-    if (r == REACH_LITERAL && !isnan(old)) {
+    if (r == ADIFF_REACH_LITERAL && !isnan(old)) {
         if (*ss)
             return cmd_fail(c, "%s would move only the literal approximations %s: the state "
                                "spaces %s of '%s' are fixed matrices, derived at the file's "
@@ -583,7 +501,7 @@ static int check_reach(struct cmd_ctx *c, const struct param *p, const struct ve
                            "of '%s' do not depend on it",
                         p->name, lits, s->veh->name);
     }
-    if (r == REACH_NONE)
+    if (r == ADIFF_REACH_NONE)
         snprintf(note, nlen, "nothing moved: no model of '%s' depends on %s%s%s%s", s->veh->name,
                  p->name, *ss ? " (its state spaces " : "", ss, *ss ? " are fixed matrices)" : "");
     return 0;
@@ -866,8 +784,8 @@ static void diff_mode_row(struct res *t, const char *model, const char *mode,
 }
 
 /* diff's modes: every mode of each full model as the vehicle was loaded (its analysis
- * rebuilt from s->orig) and now, followed by continuity (core/track.c track_modes, as the
- * edit report follows them): zeta and wn of a pair (or a root that became one), the root
+ * rebuilt from s->orig) and now, followed by continuity (core/analysis_diff.h
+ * analysis_diff_follow, as the edit report follows them): zeta and wn of a pair (or a root that became one), the root
  * itself of a real root that stayed real. A table into c->result ("modes"); -1 with c->err
  * when out of memory. */
 static int diff_modes(struct cmd_ctx *c)
@@ -909,9 +827,9 @@ static int diff_modes(struct cmd_ctx *c)
         int ko = analysis_find(old, an->model[k].name);
         if (ko < 0)
             continue;
-        struct mode_track mt;
-        int st = track_modes(&old->model[ko], &old->modes[ko], &an->model[k], &an->modes[k],
-                             &mt, &err);
+        struct adiff_pair pr[2 * MODEL_MAX_N];
+        int np;
+        int st = analysis_diff_follow(old, ko, an, k, pr, &np, &err);
         if (st == NUM_ENOMEM) {
             free(err);
             free(old);
@@ -924,22 +842,16 @@ static int diff_modes(struct cmd_ctx *c)
             err = NULL;
             continue;
         }
-        for (int i = 0; i < mt.n; i++) {
-            const struct mode *mo = &old->modes[ko].mode[i];
-            for (int j = 0; j < 2; j++) {
-                int to = mt.to[i][j];
-                if (to < 0)
-                    continue;
-                const struct mode *mn = &an->modes[k].mode[to];
-                if (mo->m.im == 0 && mn->m.im == 0) {
-                    diff_mode_row(t, an->model[k].name, mo->name, mn->name, "root", mo->m.re,
-                                  mn->m.re);
-                } else {
-                    diff_mode_row(t, an->model[k].name, mo->name, mn->name, "zeta",
-                                  mo->m.zeta, mn->m.zeta);
-                    diff_mode_row(t, an->model[k].name, mo->name, mn->name, "wn", mo->m.wn,
-                                  mn->m.wn);
-                }
+        for (int i = 0; i < np; i++) {
+            const struct mode *mo = pr[i].from, *mn = pr[i].to;
+            if (mo->m.im == 0 && mn->m.im == 0) {
+                diff_mode_row(t, an->model[k].name, mo->name, mn->name, "root", mo->m.re,
+                              mn->m.re);
+            } else {
+                diff_mode_row(t, an->model[k].name, mo->name, mn->name, "zeta", mo->m.zeta,
+                              mn->m.zeta);
+                diff_mode_row(t, an->model[k].name, mo->name, mn->name, "wn", mo->m.wn,
+                              mn->m.wn);
             }
         }
     }
