@@ -73,6 +73,10 @@ if HAVE_CHECK
 check_PROGRAMS += tests/unit/test_num tests/unit/test_core tests/unit/test_io \
 	tests/unit/test_cmd tests/unit/test_plot tests/unit/test_tfsim \
 	tests/unit/test_journal tests/unit/test_analysis tests/unit/test_save tests/unit/test_track
+check_PROGRAMS += tests/unit/test_adiff
+tests_unit_test_adiff_SOURCES = tests/unit/test_adiff.c tests/unit/testutil.h
+tests_unit_test_adiff_CFLAGS = $(TEST_UNIT_CFLAGS)
+tests_unit_test_adiff_LDADD = $(TEST_UNIT_LDADD)
 check_PROGRAMS += tests/unit/test_descr
 tests_unit_test_descr_SOURCES = tests/unit/test_descr.c tests/unit/testutil.h
 tests_unit_test_descr_CFLAGS = $(TEST_UNIT_CFLAGS)
@@ -163,6 +167,7 @@ TESTS += tests/unit/test_save
 TESTS += tests/unit/test_track
 TESTS += tests/unit/test_descr
 TESTS += tests/unit/test_numparse
+TESTS += tests/unit/test_adiff
 else
 TESTS += tests/nocheck.sh
 endif
