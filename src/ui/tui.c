@@ -9,6 +9,7 @@
 #include "cmd/cmd.h"
 #include "cmd/complete.h"
 #include "cmd/handlers.h"
+#include "core/analysis_diff.h"
 #include "core/interrupt.h"
 #include "io/out.h"
 #include "io/result.h"
@@ -617,24 +618,14 @@ static char *expand(const struct tui *t, const char *cmd, const char *param)
 /* Whether a metric moved between the previous analysis and now (for highlighting). */
 static int moved(const struct tui *t, const char *model, const char *mode, double now, int which)
 {
-    if (!t->have_prev)
-        return 0;
-    int k = analysis_find(t->prev, model);
-    if (k < 0)
-        return 0;
-    const struct mode *m = modes_find(&t->prev->modes[k], mode);
-    if (!m)
-        return 1;
-    double old = which == 0 ? m->m.zeta : which == 1 ? m->m.wn : m->m.re;
-    if (isnan(old) && isnan(now))
-        return 0;
-    return !(fabs(old - now) <= 1e-12 * fmax(fabs(old), 1e-12));
+    return t->have_prev && analysis_diff_metric_changed(t->prev, model, mode, now, which);
 }
 
-/* Appends a comparison row for model (an approximation when ca is set) to t->cmp, with
- * what the last change moved. Returns 0, or -1 when out of memory. */
-static int cmp_push(struct tui *t, const struct mode *md, const char *model,
-                    const struct cmp_approx *ca)
+/* Appends a comparison row to t->cmp: of mode (its root full) of the full model, or (ca
+ * set) of the approximation ca for that mode, with what the last change moved. Returns 0,
+ * or -1 when out of memory. */
+static int cmp_push(struct tui *t, const char *mode, const struct mode_metrics *full,
+                    const char *model, const struct cmp_approx *ca)
 {
     if (t->ncmp == t->cmp_cap) {
         int cap = t->cmp_cap ? 2 * t->cmp_cap : 64;
@@ -648,14 +639,14 @@ static int cmp_push(struct tui *t, const struct mode *md, const char *model,
         t->cmp_cap = cap;
     }
     struct tui_cmp *r = &t->cmp[t->ncmp++];
-    snprintf(r->mode, sizeof r->mode, "%s", md->name);
+    snprintf(r->mode, sizeof r->mode, "%s", mode);
     snprintf(r->model, sizeof r->model, "%s", model);
     r->approx = ca != NULL;
-    r->m = ca ? ca->m : md->m;
+    r->m = ca ? ca->m : *full;
     r->ez = ca ? ca->err_zeta_pct : NAN;
     r->ewn = ca ? ca->err_wn_pct : NAN;
-    r->hz = (unsigned char)moved(t, model, md->name, r->m.zeta, 0);
-    r->hwn = (unsigned char)moved(t, model, md->name, r->m.wn, 1);
+    r->hz = (unsigned char)moved(t, model, mode, r->m.zeta, 0);
+    r->hwn = (unsigned char)moved(t, model, mode, r->m.wn, 1);
     r->level = 0;
     return 0;
 }
@@ -671,8 +662,8 @@ static int mode_level(const struct hq_report *rep, int n, const char *model, int
     return 0;
 }
 
-/* Makes t->cmp the comparison of every full model of s->an with its approximations (the
- * analysis' parent links say which), unless it already is. Once per change of the
+/* Makes t->cmp the comparison of every full model of s->an with its approximations (as
+ * 'compare' has it: analysis_compare), unless it already is. Once per change of the
  * analysis, never per key. */
 static void cmp_update(struct tui *t)
 {
@@ -686,9 +677,9 @@ static void cmp_update(struct tui *t)
     if (!s->veh)
         return;
     const struct analysis *an = s->an;
-    int parent[ANALYSIS_MAX_MODELS];
-    for (int k = 0; k < an->n; k++)
-        parent[k] = analysis_parent(an, k);
+    struct comparison *cmp = malloc(sizeof *cmp);
+    if (!cmp)
+        goto oom;
     /* the levels, live, when the vehicle file names its class and category */
     struct hq_report *rep = NULL;
     int nrep = 0;
@@ -702,28 +693,27 @@ static void cmp_update(struct tui *t)
                                      cmd_hq_n_alpha(s->veh, an), rep, ANALYSIS_MAX_MODELS);
     }
     for (int f = 0; f < an->n; f++) {
-        if (!analysis_is_full(an, f))
+        if (!analysis_is_full(an, f) || analysis_compare(an, an->model[f].name, cmp, NULL))
             continue;
-        for (int r = 0; r < an->modes[f].n; r++) {
-            const struct mode *md = &an->modes[f].mode[r];
-            if (cmp_push(t, md, an->model[f].name, NULL)) {
+        for (int r = 0; r < cmp->n; r++) {
+            const struct cmp_row *row = &cmp->row[r];
+            if (cmp_push(t, row->mode, &row->full, cmp->model, NULL)) {
                 free(rep);
                 goto oom;
             }
-            t->cmp[t->ncmp - 1].level = mode_level(rep, nrep, an->model[f].name, r);
-            for (int k = 0; k < an->n; k++) {
-                struct cmp_approx ca;
-                if (parent[k] == f && !analysis_cmp_entry(an, md, k, &ca) &&
-                    cmp_push(t, md, an->model[k].name, &ca)) {
+            t->cmp[t->ncmp - 1].level = mode_level(rep, nrep, cmp->model, r);
+            for (int a = 0; a < row->na; a++)
+                if (cmp_push(t, row->mode, &row->full, row->a[a].model, &row->a[a])) {
                     free(rep);
                     goto oom;
                 }
-            }
         }
     }
     free(rep);
+    free(cmp);
     return;
 oom:
+    free(cmp);
     t->ncmp = 0;
     status_set(t, "out of memory: the comparison is not shown");
 }
