@@ -358,10 +358,7 @@ static int commit(struct cmd_ctx *c, struct vehicle *nv, int push, int verbose,
         vehicle_free(nv);
         return -1;
     }
-    session_adopt(s, nv);
-    /* the analysis before this edit, for plot splane's hollow markers */
-    memcpy(s->before, s->spare, sizeof *s->before);
-    s->has_before = 1;
+    session_adopt_edit(s, nv);
     if (push)
         session_edit_push(s, &e);
     return 0;

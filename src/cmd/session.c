@@ -81,10 +81,17 @@ void session_adopt(struct session *s, struct vehicle *v)
     s->an = s->spare;
     s->spare = t;
     vehicle_free(s->before_veh);
-    s->before_veh = s->veh; /* an edit's s->before is its analysis (cmd_edit.c commit) */
+    s->before_veh = s->veh; /* an edit's s->before is its analysis (session_adopt_edit) */
     s->veh = v;
-    s->has_before = 0; /* an edit sets it again (cmd_edit.c commit) */
+    s->has_before = 0; /* an edit sets it again (session_adopt_edit) */
     s->generation++;
+}
+
+void session_adopt_edit(struct session *s, struct vehicle *v)
+{
+    session_adopt(s, v);
+    memcpy(s->before, s->spare, sizeof *s->before);
+    s->has_before = 1;
 }
 
 void session_clear_edits(struct session *s)

@@ -127,6 +127,9 @@ int session_replace(struct session *s, struct vehicle *v, char **err);
  * itself (analysis_build) and then checks what it needs: v and that analysis become the
  * session's (cannot fail). */
 void session_adopt(struct session *s, struct vehicle *v);
+/* session_adopt for an edit (set, reset, undo, redo): the analysis v's replaces is kept as
+ * the one before the edit (s->before, has_before: plot splane's hollow markers). */
+void session_adopt_edit(struct session *s, struct vehicle *v);
 
 /* Completes the session's analysis (analysis_complete: the linearized models an edit
  * left to be built on first use). A cache filled: the session shows nothing new, so a
