@@ -77,6 +77,10 @@ check_PROGRAMS += tests/unit/test_adiff
 tests_unit_test_adiff_SOURCES = tests/unit/test_adiff.c tests/unit/testutil.h
 tests_unit_test_adiff_CFLAGS = $(TEST_UNIT_CFLAGS)
 tests_unit_test_adiff_LDADD = $(TEST_UNIT_LDADD)
+check_PROGRAMS += tests/unit/test_session
+tests_unit_test_session_SOURCES = tests/unit/test_session.c tests/unit/testutil.h
+tests_unit_test_session_CFLAGS = $(TEST_UNIT_CFLAGS)
+tests_unit_test_session_LDADD = $(TEST_UNIT_LDADD)
 check_PROGRAMS += tests/unit/test_descr
 tests_unit_test_descr_SOURCES = tests/unit/test_descr.c tests/unit/testutil.h
 tests_unit_test_descr_CFLAGS = $(TEST_UNIT_CFLAGS)
@@ -168,6 +172,7 @@ TESTS += tests/unit/test_track
 TESTS += tests/unit/test_descr
 TESTS += tests/unit/test_numparse
 TESTS += tests/unit/test_adiff
+TESTS += tests/unit/test_session
 else
 TESTS += tests/nocheck.sh
 endif
