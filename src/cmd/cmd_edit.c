@@ -1,5 +1,6 @@
 /* cmd_edit.c - live editing: set (=, *=, +=, -=), reset, undo, redo, diff. Every edit is
- * all or nothing, recorded for undo, and reports the modes it moved. */
+ * all or nothing, recorded for undo (the session's log), and reports the modes it moved:
+ * what moved is core/analysis_diff.c's; this file turns it into results. */
 #include "config.h"
 
 #include "cmd/handlers.h"
