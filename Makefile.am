@@ -11,7 +11,7 @@ noinst_LIBRARIES = libsplane.a
 libsplane_a_SOURCES = \
 	src/num/linalg.c src/num/linalg.h \
 	src/num/poly.c src/num/poly.h \
-	src/core/err.c src/core/err.h \
+	src/base/err.c src/base/err.h \
 	src/core/params.c src/core/params.h \
 	src/core/model.c src/core/model.h \
 	src/core/vehicle.c src/core/vehicle.h \
@@ -20,7 +20,7 @@ libsplane_a_SOURCES = \
 	src/core/analysis_diff.c src/core/analysis_diff.h \
 	src/core/sweep.c src/core/sweep.h src/core/sens.c src/core/sens.h \
 	src/core/analysis.c src/core/analysis.h \
-	src/core/interrupt.c src/core/interrupt.h \
+	src/base/interrupt.c src/base/interrupt.h \
 	src/core/builders.h src/core/lat.c src/core/lon.c src/core/underwater.c src/core/tf.c src/core/tf.h \
 	src/io/vehfile.c src/io/vehfile.h \
 	src/io/numparse.c src/io/numparse.h \
@@ -32,14 +32,14 @@ libsplane_a_SOURCES = \
 	src/cmd/cmd_vehicle.c src/cmd/cmd_analysis.c src/cmd/cmd_misc.c \
 	src/cmd/script.c src/cmd/script.h \
 	src/cmd/cmd_plot.c src/cmd/cmd_tf.c src/cmd/cmd_assert.c src/cmd/cmd_edit.c src/cmd/cmd_save.c \
-	src/cmd/cmd_journal.c src/cmd/cmd_export.c src/io/vehwrite.c src/io/vehwrite.h src/io/fsutil.c src/io/fsutil.h \
+	src/cmd/cmd_journal.c src/cmd/cmd_export.c src/io/vehwrite.c src/io/vehwrite.h src/base/fsutil.c src/base/fsutil.h \
 	src/cmd/complete.c src/cmd/complete.h \
 	src/cmd/cmd_hq.c \
 	src/cmd/options.c src/cmd/options.h src/cmd/cliflags.c src/cmd/cliflags.h \
 	src/num/expm.c src/num/expm.h \
 	src/core/sim.c src/core/sim.h \
 	src/core/hq.c src/core/hq.h src/core/shape.c src/core/shape.h \
-	src/io/strbuf.c src/io/strbuf.h \
+	src/base/strbuf.c src/base/strbuf.h \
 	src/plot/gnuplot.c src/plot/gnuplot.h \
 	src/plot/plots.c src/plot/plots.h
 libsplane_a_SOURCES += src/num/ode.c src/num/ode.h src/num/root.c src/num/root.h \

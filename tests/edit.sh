@@ -10,7 +10,7 @@ chmod 755 "$TMPD" "$W"
 cp vehicles/bizjet.veh "$W/b.veh"
 cp vehicles/bizjet.veh "$W/orig.veh"
 chmod 644 "$W/b.veh" "$W/orig.veh" # writable copies even of a read-only source tree (distcheck)
-# temps DIR: the temporary files src/io/fsutil.c (fs_temp_beside) leaves in DIR if any, named
+# temps DIR: the temporary files src/base/fsutil.c (fs_temp_beside) leaves in DIR if any, named
 # like the code names them: '.' BASENAME '.' and mkstemp's six characters
 temps() { ls -A "$1" | grep -E '^\..+\.[A-Za-z0-9]{6}$' || true; }
 

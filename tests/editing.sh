@@ -93,7 +93,7 @@ has '"notes":\["rho = 0.002377 kg/m\^3 is implausible for air in SI units.*units
 "$SPLANE" --json -c "load vehicles/bizjet.veh" >"$TMPD/o" 2>"$TMPD/e" || true
 ! has '"notes"' "$TMPD/o" && ok "a plausible vehicle: no notes" || notok "a plausible vehicle: no notes" "$(cat "$TMPD/o")"
 
-# 8. every file splane writes goes through one set of rules (io/fsutil.h, fs_check_target):
+# 8. every file splane writes goes through one set of rules (base/fsutil.h, fs_check_target):
 # the same refusal, in the same words, from save, record, a plot and a plot's script
 mkdir -p "$W/rules"
 cp vehicles/bizjet.veh "$W/rules/t.veh"

@@ -26,13 +26,13 @@ planted=$(grep -rlE '#[[:space:]]*include[[:space:]]*[<"](readline/|n?curses)' "
 # The layer order from inside: a file includes headers of its own layer or of the layers
 # below it, base < num < core < io < plot < cmd < ui < main (doc/hacking.md). The base
 # layer is the plumbing every layer uses (errors as values, strings, file writes, the
-# interrupt flag); until it has a folder of its own, layer_of names its files. Includes are
+# interrupt flag), in src/base. Includes are
 # "dir/file.h" from src/ (or a file's own folder); system headers and config.h have no layer.
 layer_names='base num core io plot cmd ui main'
 # layer_of PATH: the rank (0 = base) of a file under src/, empty if it has none
 layer_of() {
     case $1 in
-    src/core/err.[ch] | src/io/strbuf.[ch] | src/io/fsutil.[ch] | src/core/interrupt.[ch]) echo 0 ;;
+    src/base/*) echo 0 ;;
     src/num/*) echo 1 ;;
     src/core/*) echo 2 ;;
     src/io/*) echo 3 ;;
@@ -67,19 +67,19 @@ up=$(upward .)
 # the check itself must be able to fail: upward includes planted in a small tree are found,
 # and includes of the same or a lower layer (num of base, cmd of core) are not
 t=$TMPD/tree
-mkdir -p "$t/src/num" "$t/src/core" "$t/src/io" "$t/src/cmd"
-: >"$t/src/core/err.h"; : >"$t/src/core/model.h"; : >"$t/src/io/result.h"
-: >"$t/src/io/strbuf.h"; : >"$t/src/cmd/cmd.h"
-printf '#include "core/err.h"\n#include <stdio.h>\n#include "config.h"\n' >"$t/src/num/ok.c"
-printf '#include "core/model.h"\n#include "io/strbuf.h"\n#include "model.h"\n' >"$t/src/cmd/ok.c"
+mkdir -p "$t/src/base" "$t/src/num" "$t/src/core" "$t/src/io" "$t/src/cmd"
+: >"$t/src/base/err.h"; : >"$t/src/core/model.h"; : >"$t/src/io/result.h"
+: >"$t/src/base/strbuf.h"; : >"$t/src/cmd/cmd.h"
+printf '#include "base/err.h"\n#include <stdio.h>\n#include "config.h"\n' >"$t/src/num/ok.c"
+printf '#include "core/model.h"\n#include "base/strbuf.h"\n#include "model.h"\n' >"$t/src/cmd/ok.c"
 [ -z "$(upward "$t")" ] && ok "the layering check allows its own and lower layers" ||
     notok "the layering check allows its own and lower layers" "$(upward "$t")"
 printf '#include "core/model.h"\n' >"$t/src/num/up.c"
 printf ' #  include "cmd/cmd.h"\n' >"$t/src/io/up.h"
 printf '#include "result.h"\n' >"$t/src/io/same.c"
-printf '#include "core/model.h"\n' >"$t/src/io/strbuf.c"
+printf '#include "core/model.h"\n' >"$t/src/base/strbuf.c"
 : >"$t/src/stray.c"
-want='src/io/strbuf.c (base) includes core/model.h (core)
+want='src/base/strbuf.c (base) includes core/model.h (core)
 src/io/up.h (io) includes cmd/cmd.h (cmd)
 src/num/up.c (num) includes core/model.h (core)
 src/stray.c: in no layer (tests/layering.sh layer_of)'

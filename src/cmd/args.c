@@ -6,7 +6,7 @@
 #include "cmd/args.h"
 #include "cmd/cmd.h"
 #include "cmd/complete.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "io/numparse.h"
 
 #include <ctype.h>

@@ -8,8 +8,8 @@
 #include "cmd/handlers.h"
 #include "cmd/options.h"
 #include "cmd/script.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 #include "core/params.h"
 #include "core/analysis.h"
 

@@ -4,7 +4,7 @@
 #include "config.h"
 
 #include "cmd/handlers.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "core/hq.h"
 #include "io/numparse.h"
 

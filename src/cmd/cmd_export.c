@@ -5,15 +5,15 @@
  * the rows; a result with several tables (modes or compare of every full model) writes one
  * file per table, FILE's name with "-MODEL" before its extension. A result without a table
  * (tf) is written as key,value rows of its JSON. JSON: the object --json prints, one line.
- * The files are written all or none (io/fsutil.h, fs_stage_commit); an existing one is
+ * The files are written all or none (base/fsutil.h, fs_stage_commit); an existing one is
  * replaced only with -f, as 'record' and 'save' do; a symlink or anything but a regular
  * file never. */
 #include "config.h"
 
 #include "cmd/handlers.h"
-#include "core/err.h"
-#include "io/fsutil.h"
-#include "io/strbuf.h"
+#include "base/err.h"
+#include "base/fsutil.h"
+#include "base/strbuf.h"
 
 #include <errno.h>
 #include <stdio.h>

@@ -6,9 +6,9 @@
 #include "cmd/handlers.h"
 #include "cmd/options.h"
 #include "cmd/script.h"
-#include "core/err.h"
-#include "io/fsutil.h"
-#include "io/strbuf.h"
+#include "base/err.h"
+#include "base/fsutil.h"
+#include "base/strbuf.h"
 #include "io/vehwrite.h"
 #include "plot/plots.h"
 

@@ -5,7 +5,7 @@
 
 #include "cmd/handlers.h"
 #include "io/vehfile.h"
-#include "io/fsutil.h"
+#include "base/fsutil.h"
 #include "io/vehwrite.h"
 
 #include <stdlib.h>

@@ -9,11 +9,11 @@
 
 #include "cmd/cmd_sweep.h"
 #include "cmd/handlers.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "core/vehicle.h"
-#include "io/fsutil.h"
+#include "base/fsutil.h"
 #include "io/numparse.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 #include <errno.h>
 #include <math.h>

@@ -6,7 +6,7 @@
 
 #include "cmd/handlers.h"
 #include "core/tf.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 #include <math.h>
 #include <stdio.h>

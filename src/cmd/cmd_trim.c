@@ -13,7 +13,7 @@
 #include "core/trim.h"
 #include "io/numparse.h"
 #include "io/out.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 #include <complex.h>
 #include <math.h>

@@ -3,7 +3,7 @@
 #include "config.h"
 
 #include "cmd/handlers.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 #include "io/vehfile.h"
 #include "io/vehwrite.h"
 

@@ -9,7 +9,7 @@
 #include "cmd/cmd.h"
 #include "cmd/handlers.h"
 #include "cmd/options.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "core/sim.h"
 
 #include <dirent.h>

@@ -3,7 +3,7 @@
 
 #include "cmd/options.h"
 #include "cmd/handlers.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "core/params.h"
 #include "io/numparse.h"
 

@@ -4,8 +4,8 @@
 #include "config.h"
 
 #include "cmd/plotrun.h"
-#include "io/fsutil.h"
-#include "io/strbuf.h"
+#include "base/fsutil.h"
+#include "base/strbuf.h"
 #include "plot/gnuplot.h"
 #include "plot/plots.h"
 
@@ -47,7 +47,7 @@ static int check_writable(struct cmd_ctx *c, const char *path)
         p += n;
         p += *p == '/';
     }
-    /* the rules of every file splane writes (io/fsutil.h, fs_check_target) */
+    /* the rules of every file splane writes (base/fsutil.h, fs_check_target) */
     char *err = NULL;
     if (fs_check_target(path, FS_REPLACE, "write", &err)) {
         cmd_fail(c, "%s", err ? err : "out of memory");

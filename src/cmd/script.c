@@ -5,8 +5,8 @@
 
 #include "cmd/script.h"
 #include "cmd/cmd.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 
 #include <errno.h>
 #include <stdio.h>

@@ -5,7 +5,7 @@
 #include "config.h"
 
 #include "core/builders.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "num/linalg.h"
 
 #include <math.h>

@@ -4,7 +4,7 @@
 #include "config.h"
 
 #include "core/atmos.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <math.h>
 

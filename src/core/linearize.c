@@ -6,7 +6,7 @@
 #include "core/builders.h"
 #include "core/trim.h"
 #include "core/modes.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "num/linalg.h"
 
 #include <float.h>

@@ -4,8 +4,8 @@
 #include "config.h"
 
 #include "core/nlsim.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 #include "num/linalg.h"
 
 #include <math.h>

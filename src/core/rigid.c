@@ -5,7 +5,7 @@
 
 #include "core/rigid.h"
 #include "core/atmos.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <math.h>
 #include <stdio.h>

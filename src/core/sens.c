@@ -5,7 +5,7 @@
 
 #include "core/sens.h"
 #include "core/analysis.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "num/linalg.h"
 
 #include <math.h>

@@ -3,7 +3,7 @@
  * the Dutch-roll |phi/beta| ratio: Etkin & Reid §6.6, MIL-F-8785C 3.3.1.1). */
 #include "config.h"
 
-#include "core/err.h"
+#include "base/err.h"
 #include "core/shape.h"
 #include "num/linalg.h"
 

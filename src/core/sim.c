@@ -2,8 +2,8 @@
 #include "config.h"
 
 #include "core/sim.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 #include "num/expm.h"
 
 #include <math.h>

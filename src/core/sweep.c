@@ -4,8 +4,8 @@
 #include "config.h"
 
 #include "core/sweep.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 #include "core/track.h"
 #include "num/linalg.h"
 

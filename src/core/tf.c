@@ -2,7 +2,7 @@
 #include "config.h"
 
 #include "core/tf.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "num/linalg.h"
 #include "num/poly.h"
 

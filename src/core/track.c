@@ -5,7 +5,7 @@
 #include "config.h"
 
 #include "core/track.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <complex.h>
 #include <math.h>

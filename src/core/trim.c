@@ -6,7 +6,7 @@
 #include "config.h"
 
 #include "core/trim.h"
-#include "core/err.h"
+#include "base/err.h"
 #include "num/linalg.h"
 #include "num/root.h"
 

@@ -3,7 +3,7 @@
 #include "config.h"
 
 #include "core/vehicle.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -3,7 +3,7 @@
 #include "config.h"
 
 #include "io/numparse.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <errno.h>
 #include <locale.h>

@@ -3,7 +3,7 @@
 #include "config.h"
 
 #include "io/result.h"
-#include "io/fsutil.h"
+#include "base/fsutil.h"
 #include "io/numfmt.h"
 
 #include <errno.h>

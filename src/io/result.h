@@ -22,7 +22,7 @@
 #include <stddef.h>
 
 #include "io/out.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 enum res_kind {
     RES_NULL,  /* no value: JSON null, text "-" */

@@ -3,10 +3,10 @@
 #include "config.h"
 
 #include "io/vehfile.h"
-#include "io/fsutil.h"
+#include "base/fsutil.h"
 #include "io/numparse.h"
 #include "core/analysis.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <ctype.h>
 #include <errno.h>

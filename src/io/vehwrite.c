@@ -2,10 +2,10 @@
 #include "config.h"
 
 #include "io/vehwrite.h"
-#include "core/err.h"
-#include "io/fsutil.h"
+#include "base/err.h"
+#include "base/fsutil.h"
 #include "io/vehfile.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 #include <ctype.h>
 #include <dirent.h>
@@ -359,7 +359,7 @@ int vehwrite_check_target(const char *path, const char *loaded_path,
 {
     if (!path || !*path)
         return err_set(err, "no file to save to: the vehicle has no file name (use 'save FILE')");
-    /* the rules of every file splane writes (io/fsutil.h), then save's own: an existing file
+    /* the rules of every file splane writes (base/fsutil.h), then save's own: an existing file
      * must be the loaded one, unchanged since the load or the last save, unless forced */
     struct stat st;
     char *why = NULL;

@@ -1,6 +1,6 @@
 /* vehwrite.h - writing vehicle files: the loaded file's text with changed values put back
  * in place (keys, spacing and comments kept), new keys added to their sections (the file is
- * replaced by fs_replace, io/fsutil.h). No terminal, no printing. */
+ * replaced by fs_replace, base/fsutil.h). No terminal, no printing. */
 #ifndef SPLANE_IO_VEHWRITE_H
 #define SPLANE_IO_VEHWRITE_H
 
@@ -16,7 +16,7 @@ char *vehwrite_text(const char *base_text, const struct vehicle *base, const str
                     char **err);
 
 /* Whether 'save' may replace path, before anything is written: the rules of every file
- * splane writes (io/fsutil.h, fs_check_target), then save's own. Refused always: no name, a name ending in '/', a folder, a symbolic link,
+ * splane writes (base/fsutil.h, fs_check_target), then save's own. Refused always: no name, a name ending in '/', a folder, a symbolic link,
  * another non-regular file, a missing folder or a path through a file. Refused unless
  * force: a read-only file, a file with other hard links, the loaded file (loaded_path, or
  * the file *loaded describes) changed or gone since *loaded was recorded, any other existing

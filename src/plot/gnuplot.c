@@ -5,9 +5,9 @@
 
 #include "plot/gnuplot.h"
 #include "plot/plots.h"
-#include "core/err.h"
-#include "core/interrupt.h"
-#include "io/fsutil.h"
+#include "base/err.h"
+#include "base/interrupt.h"
+#include "base/fsutil.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -4,7 +4,7 @@
 #include "config.h"
 
 #include "plot/plot_sweep.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <complex.h>
 #include <math.h>

@@ -6,7 +6,7 @@
 #define SPLANE_PLOT_PLOT_SWEEP_H
 
 #include "core/sweep.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 #include "plot/plots.h"
 
 #define PLOT_SWEEP_MAX_LINE 2000 /* points drawn of one branch (decimated, ends kept) */

@@ -3,8 +3,8 @@
 #include "config.h"
 
 #include "plot/plots.h"
-#include "core/err.h"
-#include "core/interrupt.h"
+#include "base/err.h"
+#include "base/interrupt.h"
 
 #include <complex.h>
 #include <math.h>

@@ -7,7 +7,7 @@
 #include "core/analysis.h"
 #include "core/sim.h"
 #include "core/track.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 enum plot_type { PT_PNG, PT_SVG, PT_PDF, PT_DUMB };
 

@@ -5,7 +5,7 @@
 #include "config.h"
 
 #include "plot/plotshape.h"
-#include "core/err.h"
+#include "base/err.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -9,11 +9,11 @@
 #include "ui/repl.h"
 #include "cmd/cmd.h"
 #include "cmd/complete.h"
-#include "core/err.h"
-#include "core/interrupt.h"
-#include "io/fsutil.h"
+#include "base/err.h"
+#include "base/interrupt.h"
+#include "base/fsutil.h"
 #include "io/out.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 #include "io/vehwrite.h"
 #include "ui/tui.h"
 
@@ -218,7 +218,7 @@ static void history_load(const char *path)
 }
 
 /* Writes readline's history (its last HISTORY_MAX lines) to path by the rules of every
- * file splane writes (io/fsutil.h): a symbolic link, a FIFO, a folder or a device there is
+ * file splane writes (base/fsutil.h): a symbolic link, a FIFO, a folder or a device there is
  * refused, never written through; the file is replaced whole (a temporary file and a
  * rename), so no other file, not even one hard-linked to it, changes. A new history is
  * private (mode 0600). A refusal is a note on stderr. */

@@ -12,7 +12,7 @@
 int repl_run(struct session *s, struct out *o);
 
 /* Installs the handlers, once, before anything runs: SIGINT sets the interrupt flag
- * (core/interrupt.h); SIGTERM and SIGHUP set it too and ask the session to end
+ * (base/interrupt.h); SIGTERM and SIGHUP set it too and ask the session to end
  * (ui_end_signal). A signal ignored when splane started (nohup, a background job) stays
  * ignored. The handlers only set flags; without SA_RESTART, so blocking reads return. */
 void ui_signals_init(void);

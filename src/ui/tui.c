@@ -10,10 +10,10 @@
 #include "cmd/complete.h"
 #include "cmd/handlers.h"
 #include "core/analysis_diff.h"
-#include "core/interrupt.h"
+#include "base/interrupt.h"
 #include "io/out.h"
 #include "io/result.h"
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 #include "ui/repl.h"
 
 #include <ctype.h>

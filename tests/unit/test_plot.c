@@ -3,7 +3,7 @@
  * session surviving it, and a transparent restart after the child is killed. */
 #include "plot/gnuplot.h"
 #include "plot/plots.h"
-#include "core/interrupt.h"
+#include "base/interrupt.h"
 #include "testutil.h"
 
 #include <math.h>

@@ -2,12 +2,12 @@
  * load gives the same vehicle, for every vehicle file of the tree and for nasty but valid
  * variants of them (4000-character lines, CR LF, odd whitespace, comments after values,
  * "[ name ]" headers, a byte order mark, no final newline); the line limit is the
- * documented one. io/fsutil's writers: a new file never replaces one, the folder lock
+ * documented one. base/fsutil's writers: a new file never replaces one, the folder lock
  * excludes another holder, a set of files goes in place all or none. */
 #include "io/vehfile.h"
 #include "io/vehwrite.h"
-#include "io/fsutil.h"
-#include "core/interrupt.h"
+#include "base/fsutil.h"
+#include "base/interrupt.h"
 #include "testutil.h"
 
 #include <ctype.h>
@@ -386,7 +386,7 @@ START_TEST(statespace_odd_whitespace)
 }
 END_TEST
 
-/* ---- io/fsutil: new files, the folder lock, sets of files all or none -------------- */
+/* ---- base/fsutil: new files, the folder lock, sets of files all or none -------------- */
 
 /* A fresh temporary folder (name in buf). */
 static void temp_folder(char *buf, size_t len)

@@ -2,7 +2,7 @@
  * coalescence and the Dutch-roll split (Nr down to -5), branches continuous and named after
  * one mode each, events where an independent count of real roots changes, the vehicle left
  * as it was, limits and errors, cancellation. */
-#include "core/interrupt.h"
+#include "base/interrupt.h"
 #include "core/sweep.h"
 #include "io/vehfile.h"
 #include "num/linalg.h"

@@ -1,7 +1,7 @@
 /* err.c - error messages as values (see err.h). */
 #include "config.h"
 
-#include "core/err.h"
+#include "base/err.h"
 
 #include <errno.h>
 #include <stdarg.h>

@@ -1,7 +1,7 @@
 /* err.h - the engine's error values: an allocated printf-formatted message for the
  * caller, who frees it. Used by every layer above src/num. */
-#ifndef SPLANE_CORE_ERR_H
-#define SPLANE_CORE_ERR_H
+#ifndef SPLANE_BASE_ERR_H
+#define SPLANE_BASE_ERR_H
 
 #include <stdarg.h>
 

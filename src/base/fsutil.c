@@ -1,9 +1,9 @@
 /* fsutil.c - whole writes and reads, atomic file replacement, the temporary folder. */
 #include "config.h"
 
-#include "io/fsutil.h"
-#include "core/interrupt.h"
-#include "core/err.h"
+#include "base/fsutil.h"
+#include "base/interrupt.h"
+#include "base/err.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -1,6 +1,6 @@
 /* interrupt.c - storage for the interrupt flag (see interrupt.h). */
 #include "config.h"
 
-#include "core/interrupt.h"
+#include "base/interrupt.h"
 
 volatile sig_atomic_t core_interrupt = 0;

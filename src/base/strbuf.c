@@ -1,7 +1,7 @@
 /* strbuf.c - growable text buffer; no knowledge of its contents. */
 #include "config.h"
 
-#include "io/strbuf.h"
+#include "base/strbuf.h"
 
 #include <stdarg.h>
 #include <stdio.h>

@@ -1,8 +1,8 @@
 /* fsutil.h - file plumbing shared by the writers of vehicle files, journals, plot scripts
  * and gnuplot's temporary files: whole writes, whole reads, atomic replacement, the
  * temporary folder. No terminal, no printing. */
-#ifndef SPLANE_IO_FSUTIL_H
-#define SPLANE_IO_FSUTIL_H
+#ifndef SPLANE_BASE_FSUTIL_H
+#define SPLANE_BASE_FSUTIL_H
 
 #include <stddef.h>
 #include <stdio.h>

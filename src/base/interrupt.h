@@ -4,8 +4,8 @@
  * pointer, each point of a sweep and so of a grid's rows, the time plots' data, the wait
  * for gnuplot, save's wait for its folder's lock), and command lines and scripts stop after a command that saw it (src/cmd).
  * Never set by the engine itself. */
-#ifndef SPLANE_CORE_INTERRUPT_H
-#define SPLANE_CORE_INTERRUPT_H
+#ifndef SPLANE_BASE_INTERRUPT_H
+#define SPLANE_BASE_INTERRUPT_H
 
 #include <signal.h>
 

@@ -1,6 +1,6 @@
 /* strbuf.h - a growable NUL-terminated text buffer (gnuplot scripts, captured output). */
-#ifndef SPLANE_IO_STRBUF_H
-#define SPLANE_IO_STRBUF_H
+#ifndef SPLANE_BASE_STRBUF_H
+#define SPLANE_BASE_STRBUF_H
 
 #include <stddef.h>
 
