@@ -5,7 +5,7 @@
 
 #include "cmd/handlers.h"
 #include "io/vehfile.h"
-#include "io/fsutil.h"
+#include "base/fsutil.h"
 #include "io/vehwrite.h"
 
 #include <stdlib.h>
@@ -107,7 +107,7 @@ static int save_locked(struct cmd_ctx *c, const char *path, int force)
     }
     /* 'save FILE' to another file makes FILE the session's file */
     session_set_file(s, back, text, np);
-    s->saved_pos = s->edit_pos;
+    session_mark_saved(s);
     return 0;
 }
 
