@@ -979,7 +979,6 @@ const struct cmd_desc cmd_desc_redo = {
 const struct cmd_desc cmd_desc_diff = {
     .name = "diff",
     .args = "",
-    .usage = "diff",
     .summary = "List what changed since the vehicle was loaded.",
     .help = "Each changed parameter with its loaded and its current value, the change in\n"
             "percent, (now - loaded)/loaded (doc/theory.md §3), and its unit.",
