@@ -645,24 +645,17 @@ static void reverted_tail(struct cmd_ctx *c, const struct tail *t)
     say_reverted(c, t->e, t->forward, t->more);
 }
 
-/* Takes "-v" (undo, redo): 0 and *verbose, or -1 with c->err for any other word. */
-static int verbose_only(struct cmd_ctx *c, int *verbose)
+/* Whether undo or redo reports the approximations' modes too: -v, or the session's
+ * report.approx. */
+static int verbose_only(const struct cmd_ctx *c)
 {
-    *verbose = take_verbose(c) || c->s->report_approx;
-    if (c->argc > 0)
-        return cmd_fail(c, "%s (usage: %s)",
-                        strcmp(c->argv[0], "-v") == 0 ? "too many arguments"
-                                                       : "unknown argument (only -v)",
-                        c->cmd ? c->cmd->usage : "-v");
-    return 0;
+    return args_has(c->args, "-v") || c->s->report_approx;
 }
 
 int cmd_undo(struct cmd_ctx *c)
 {
     struct session *s = c->s;
-    int verbose;
-    if (verbose_only(c, &verbose))
-        return -1;
+    int verbose = verbose_only(c);
     const struct edit *e = session_undo_next(s);
     if (!e && session_undo_dropped(s))
         return cmd_fail(c, "nothing more to undo: the history keeps the last %d edits (%ld "
@@ -688,9 +681,7 @@ int cmd_undo(struct cmd_ctx *c)
 int cmd_redo(struct cmd_ctx *c)
 {
     struct session *s = c->s;
-    int verbose;
-    if (verbose_only(c, &verbose))
-        return -1;
+    int verbose = verbose_only(c);
     const struct edit *e = session_redo_next(s);
     if (!e)
         return cmd_fail(c, "nothing to redo");
@@ -951,9 +942,7 @@ const struct cmd_desc cmd_desc_reset = {
 
 const struct cmd_desc cmd_desc_undo = {
     .name = "undo",
-    .max_args = 1,
     .args = "[-v]",
-    .usage = "undo [-v]",
     .summary = "Undo the last edit, saying what it puts back.",
     .help = "Steps back through the edits since the load ('set', 'reset'); 'redo' steps\n"
             "forward again. The moved modes are reported as by 'set' (-v: the\n"
@@ -965,9 +954,7 @@ const struct cmd_desc cmd_desc_undo = {
 
 const struct cmd_desc cmd_desc_redo = {
     .name = "redo",
-    .max_args = 1,
     .args = "[-v]",
-    .usage = "redo [-v]",
     .summary = "Redo the last undone edit, saying what it changes.",
     .help = "A new edit after an undo drops what could be redone. The moved modes are\n"
             "reported as by 'set' (-v: the approximations' modes too).",
