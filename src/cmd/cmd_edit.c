@@ -704,11 +704,10 @@ int cmd_reset(struct cmd_ctx *c)
 {
     struct session *s = c->s;
     struct vehicle *nv;
-    int verbose = take_verbose(c);
-    if (c->argc > 1)
-        return cmd_fail(c, "too many arguments (usage: %s)", c->cmd ? c->cmd->usage : "reset");
-    if (c->argc == 1) {
-        const struct param *p = settable(c, c->argv[0]);
+    int verbose = args_has(c->args, "-v");
+    const char *name = args_str(c->args, "PARAM");
+    if (name) {
+        const struct param *p = settable(c, name);
         if (!p)
             return -1;
         nv = vehicle_clone(s->veh);
@@ -745,8 +744,8 @@ int cmd_reset(struct cmd_ctx *c)
         res_title(c->result, "nothing to reset");
         return 0;
     }
-    res_title(c->result, "reset %s to the loaded value%s", c->argc ? c->argv[0] : "everything",
-              c->argc ? "" : "s");
+    res_title(c->result, "reset %s to the loaded value%s", name ? name : "everything",
+              name ? "" : "s");
     return commit(c, nv, 1, verbose || s->report_approx, NULL);
 }
 
@@ -928,10 +927,7 @@ const struct cmd_desc cmd_desc_set = {
 
 const struct cmd_desc cmd_desc_reset = {
     .name = "reset",
-    .min_args = 0,
-    .max_args = 2,
     .args = "[-v] [PARAM]",
-    .usage = "reset [-v] [NAME]",
     .summary = "Put one parameter, or all of them, back to the loaded values.",
     .help = "An edit like any other: 'undo' takes it back. It reports the moved modes as\n"
             "'set' does (-v: the approximations' modes too).",
