@@ -572,7 +572,7 @@ int cmd_linearize(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_trim = {
     .name = "trim",
-    .args = "[v|V SPEED] [h ALT] [gamma A] [beta A] [turn RATE] [bank A]",
+    .args = "[v|V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE] [bank DEG]",
     .summary = "Trim the nonlinear model of a coefficient or tabulated vehicle in straight "
                "flight, a steady sideslip or a coordinated turn (the session is unchanged).",
     .help = "The coefficient sections taken as a nonlinear build-up about the reference\n"
@@ -583,13 +583,13 @@ const struct cmd_desc cmd_desc_trim = {
             "equilibrium) and 'extrapolated', the table variables the trim needs beyond\n"
             "their breakpoints.\n"
             "V or v (the vehicle's speed unit), h (its length unit), gamma (the climb angle;\n"
-            "an angle A is in deg unless suffixed rad), beta and turn default to the\n"
+            "an angle, DEG: deg unless suffixed rad), beta and turn default to the\n"
             "vehicle's flight condition, [flight] V and [trim] h, gamma, beta, turn (0\n"
             "unless set: level at sea level).\n"
-            "beta A (turn 0) trims a steady straight sideslip: the bank, alpha, dE, dA, dR\n"
+            "beta DEG (turn 0) trims a steady straight sideslip: the bank, alpha, dE, dA, dR\n"
             "and thrust from the six equations, the body rates 0 (doc/theory.md §7).\n"
             "turn RATE (deg/s unless suffixed rad/s; positive to the right) trims a steady\n"
-            "coordinated turn (bank A instead: the turn that banks the body axes so): alpha, beta, dE, dA, dR and thrust from all six force and\n"
+            "coordinated turn (bank DEG instead: the turn that banks the body axes so): alpha, beta, dE, dA, dR and thrust from all six force and\n"
             "moment equations, the bank from Stevens & Lewis's turn-coordination constraint\n"
             "(no side force: the ball centred), p, q, r from the turn rate and the Euler\n"
             "angles (doc/theory.md §7); it reports the bank phi, the load factor n\n"
@@ -618,7 +618,7 @@ const struct cmd_desc cmd_desc_trim = {
 
 const struct cmd_desc cmd_desc_linearize = {
     .name = "linearize",
-    .args = "[v|V SPEED] [h ALT] [gamma A] [beta A] [turn RATE] [bank A]",
+    .args = "[v|V SPEED] [h ALT] [gamma DEG] [beta DEG] [turn RATE] [bank DEG]",
     .summary = "Linearize the nonlinear model about a trim (straight, a sideslip or a "
                "coordinated turn): full12, lon and lat roots, coupling, difference from the "
                "analytic models.",

@@ -421,7 +421,7 @@ static const struct kind kinds[] = {
     {"TOL", NULL, NULL, 0},
     {"SPEED", NULL, NULL, 0},
     {"ALT", NULL, NULL, 0},
-    {"A", NULL, NULL, 0}, /* an angle: deg unless suffixed rad */
+    {"DEG", NULL, NULL, 0}, /* an angle: deg unless suffixed rad */
     {"RATE", NULL, NULL, 0},
     {"N", NULL, NULL, 0},
     {"TEXT", NULL, NULL, 0},

@@ -111,7 +111,9 @@ START_TEST(usage_from_template)
         char line[300], *t;
         snprintf(line, sizeof line, "help %s", d->name);
         ck_assert_int_eq(run(s, line, &t), 0);
-        ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s' in %s", d->name, got, t);
+        for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
+            memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
+        ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s'", d->name, got);
         free(t);
     }
     char *t;

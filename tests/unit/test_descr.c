@@ -77,7 +77,7 @@ static const struct {
     {"TOL", "0.01", NULL, NULL},
     {"SPEED", "110", NULL, NULL},
     {"ALT", "1000", NULL, NULL},
-    {"A", "3", NULL, NULL},
+    {"DEG", "3", NULL, NULL},
     {"RATE", "5", NULL, NULL},
     {"N", "11", NULL, NULL},
     {"TEXT", "hello", NULL, NULL},
@@ -215,6 +215,8 @@ START_TEST(help_has_examples)
         char line[256], *t;
         snprintf(line, sizeof line, "help %s", (*d)->name);
         ck_assert_int_eq(run(s, line, &t), 0);
+        for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
+            memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
         char usage[CMD_USAGE_MAX];
         ck_assert_msg(strstr(t, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
                       "help %s: no usage", (*d)->name);
