@@ -248,18 +248,28 @@ struct match {
     struct cmd_args *a;      /* the bindings so far */
     unsigned char reserved[CMD_ARGS_MAX]; /* word i is a literal of the form */
     int far, far_what;       /* the furthest word a failure was at; 'm' missing, 'x' too
-                              * many, 'u' unexpected */
+                              * many, 'u' unexpected, 'l' a literal the form needs there
+                              * (counted at the word after it: far_word is its word) */
+    int far_word;
     char far_kind[48], far_after[48]; /* missing: the kind wanted after a flag ("") */
 };
 
 /* Notes a failure at word w: at the same word, words missing outrank words left over,
- * which outrank a word that fits nothing. */
+ * which outrank a word that fits nothing. A word that is not the literal a form needs
+ * there ('set Nr ^= 2': *=, += or -=) counts as a failure at the word after it, above
+ * the words another form leaves over there (PARAM VALUE's '2'). */
 static void fail_at(struct match *m, int w, int what)
 {
-    int rank = what == 'm' ? 3 : what == 'x' ? 2 : 1;
-    int had = m->far_what == 'm' ? 3 : m->far_what == 'x' ? 2 : m->far_what ? 1 : 0;
-    if (w > m->far || (w == m->far && rank > had)) {
-        m->far = w;
+    int at = what == 'l' ? w + 1 : w;
+    int rank = what == 'm' ? 4 : what == 'l' ? 3 : what == 'x' ? 2 : 1;
+    int had = m->far_what == 'm'   ? 4
+              : m->far_what == 'l' ? 3
+              : m->far_what == 'x' ? 2
+              : m->far_what        ? 1
+                                   : 0;
+    if (at > m->far || (at == m->far && rank > had)) {
+        m->far = at;
+        m->far_word = w;
         m->far_what = what;
         m->far_after[0] = 0;
     }
@@ -318,7 +328,7 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
     struct cmd_kctx x2 = x;
     if (!tk->kind) {
         if (!cmd_arg_literal(tk->text, word)) {
-            fail_at(m, w, 'u');
+            fail_at(m, w, tk->opt ? 'u' : 'l');
             return 0;
         }
     } else if ((m->reserved[w] && strcmp(tk->kind, "TEXT") != 0) ||
@@ -445,6 +455,8 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
         err_set(err, "missing %s after %s", m.far_kind, m.far_after);
     else if (m.far_what == 'm')
         err_set(err, "missing argument");
+    else if (m.far_what == 'l')
+        err_set(err, "unexpected argument '%s'", argv[m.far_word]);
     else if (m.far < 0 || m.far >= argc ||
              (m.far_what == 'x' && !known[m.far] && free_word))
         /* unexpected instead: a keyword given twice, or a word where only keywords may

@@ -283,6 +283,13 @@ START_TEST(parser_errors)
     /* where only keywords may stand, a word that is none is unexpected, not extra */
     parse_fails("[v|V SPEED] [h ALT]", "q 4", "unexpected argument 'q'");
     parse_fails("[v|V SPEED] [h ALT]", "h 1 q 4", "unexpected argument 'q'");
+    /* a word where a form needs its literal is unexpected, not another form's leftover;
+     * words left over after that literal are too many */
+    const char *set = "[-v] PARAM VALUE | [-v] PARAM *= FACTOR | [-v] PARAM += DELTA";
+    parse_fails(set, "Nr ^= 2", "unexpected argument '^='");
+    parse_fails(set, "Nr 1 2", "unexpected argument '1'");
+    parse_fails(set, "Nr += 1 2", "too many arguments");
+    parse_fails("[-f] FILE | off", "off extra", "too many arguments");
     parse_fails("MODEL MODE QUANTITY == VALUE", "lat dr zeta <= 1", "unexpected argument '<='");
 }
 END_TEST
