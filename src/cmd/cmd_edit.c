@@ -527,28 +527,22 @@ static int new_result(struct cmd_ctx *c)
 int cmd_set(struct cmd_ctx *c)
 {
     struct session *s = c->s;
+    /* the words after -v stay in argv for a session option (options.c cmd_set_option) */
     int verbose = take_verbose(c);
-    if (verbose && c->argc < 2)
-        return cmd_fail(c, "missing argument (usage: %s)", c->cmd ? c->cmd->usage : "set");
-    if (c->argc > 3)
-        return cmd_fail(c, "too many arguments (usage: %s)", c->cmd ? c->cmd->usage : "set");
     int handled = 0;
     int orc = cmd_set_option(c, &handled);
     if (handled)
         return orc;
-    const struct param *p = settable(c, c->argv[0]);
+    const char *name = args_str(c->args, "PARAM");
+    const struct param *p = settable(c, name ? name : args_str(c->args, "OPTION"));
     if (!p)
         return -1;
-    /* set NAME VALUE | set NAME *= F | set NAME += D | set NAME -= D */
-    const char *op = "=", *val = c->argv[1];
-    if (c->argc == 3) {
-        op = c->argv[1];
-        val = c->argv[2];
-        if (strcmp(op, "*=") && strcmp(op, "+=") && strcmp(op, "-=") && strcmp(op, "="))
-            return cmd_fail(c, "unknown operator '%s' (usage: set NAME VALUE | set NAME *= "
-                               "FACTOR | set NAME += DELTA)",
-                            op);
-    }
+    /* the form the words fit: set PARAM VALUE | *= FACTOR | += DELTA | -= DELTA */
+    static const char *const ops[] = {"=", "*=", "+=", "-="};
+    const char *op = c->args->form >= 1 && c->args->form <= 3 ? ops[c->args->form] : "=";
+    const char *val = c->args->form == 1   ? args_str(c->args, "FACTOR")
+                      : c->args->form >= 2 ? args_str(c->args, "DELTA")
+                                           : args_str(c->args, "VALUE");
     double old = vehicle_get(s->veh, p->id), x = 0;
     if (parse_value(c, p, op, val, &x))
         return -1;
@@ -898,12 +892,9 @@ int cmd_diff(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_set = {
     .name = "set",
-    .min_args = 2,
-    .max_args = 4,
     .args = "[-v] PARAM VALUE | [-v] PARAM *= FACTOR | [-v] PARAM += DELTA | [-v] PARAM -= DELTA | OPTION VALUE",
-    .usage = "set [-v] NAME VALUE | set [-v] NAME *= FACTOR | set [-v] NAME += DELTA",
     .summary = "Set a derivative, coefficient or flight condition and recompute everything.",
-    .help = "NAME is a parameter as 'show derivatives' lists it. VALUE is a number in the\n"
+    .help = "PARAM is a parameter as 'show derivatives' lists it. VALUE is a number in the\n"
             "vehicle's units; an angle is in degrees (a rate in deg/s) unless suffixed rad\n"
             "(rad/s): theta0 5 = theta0 5deg, theta0 0.1rad = 5.73 deg. *= scales the\n"
             "value by a plain factor, += and -= shift it. Every model is rebuilt and the\n"
@@ -915,7 +906,7 @@ const struct cmd_desc cmd_desc_set = {
             "lat6 are built when first used: an edit follows them from the first command\n"
             "that names one (or with -v), else it says only when they come or go. A\n"
             "value the models refuse leaves the session as it was. 'undo' takes an edit back.\n"
-            "NAME may also be a session option (plot.dryrun, plot.size, report.approx; see\n"
+            "OPTION is a session option (plot.dryrun, plot.size, report.approx; see\n"
             "doc/commands.md), which needs no vehicle.",
     .examples = (const char *const[]){"set Nr -0.2", "set Nr *= 1.5", "set -v Nr *= 1.5",
                                       "set Lp += 0.1",

@@ -19,7 +19,7 @@
 
 /* The commands whose handlers still read argv and keep their hand-written usage; the pass
  * that converts them empties this list. */
-static const char *const legacy[] = {"set", "sweep",
+static const char *const legacy[] = {"sweep",
                                      "shape", "sim", "plot", "assert", NULL};
 
 static int is_legacy(const char *name)
