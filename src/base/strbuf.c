@@ -58,6 +58,21 @@ void sb_printf(struct strbuf *sb, const char *fmt, ...)
     va_end(ap2);
 }
 
+void sb_puts(struct strbuf *sb, const char *s)
+{
+    sb_append(sb, s, strlen(s));
+}
+
+void sb_pad(struct strbuf *sb, int n)
+{
+    static const char spaces[64] = "                                                               ";
+    while (n > 0) {
+        int k = n < 63 ? n : 63;
+        sb_append(sb, spaces, (size_t)k);
+        n -= k;
+    }
+}
+
 const char *sb_str(const struct strbuf *sb)
 {
     return sb->s ? sb->s : "";

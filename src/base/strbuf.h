@@ -15,6 +15,10 @@ struct strbuf {
  * ever after (the text ends where it was cut short, with no hole in it). */
 void sb_printf(struct strbuf *sb, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void sb_append(struct strbuf *sb, const char *s, size_t n);
+/* Appends the string s (sb_append of its length), and n spaces (none when n <= 0): the
+ * text sinks' hot paths, without a printf per cell. */
+void sb_puts(struct strbuf *sb, const char *s);
+void sb_pad(struct strbuf *sb, int n);
 /* The text ("" when empty). */
 const char *sb_str(const struct strbuf *sb);
 void sb_free(struct strbuf *sb);

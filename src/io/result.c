@@ -370,7 +370,7 @@ static char *fill_fields(const struct res *rec, const char *tpl)
     for (const char *p = tpl; *p;) {
         const char *o = strchr(p, '{'), *e = o ? strchr(o, '}') : NULL;
         if (!o || !e) {
-            sb_printf(&sb, "%s", p);
+            sb_puts(&sb, p);
             break;
         }
         sb_append(&sb, p, (size_t)(o - p));
@@ -611,7 +611,7 @@ static void wrap_to(struct out *o, enum out_stream st, const char *text, int fir
     struct strbuf line = {0};
     int ind = first, col = first;
     const char *p = text;
-    sb_printf(&line, "%*s", first, "");
+    sb_pad(&line, first);
     int empty = 1;
     while (*p) {
         const char *sp = p; /* the spaces before the piece, kept unless the line breaks */
@@ -636,19 +636,20 @@ static void wrap_to(struct out *o, enum out_stream st, const char *text, int fir
         int lead = empty ? 0 : nsp; /* a factor after a factor: no space */
         int w = pw + lead;
         if (!empty && col + w > width) {
-            sb_printf(&line, "\n%*s", cont, "");
+            sb_append(&line, "\n", 1);
+            sb_pad(&line, cont);
             ind = col = cont;
             w = pw;
             lead = 0; /* nothing before the piece on a new line */
         }
-        sb_printf(&line, "%*s", lead, "");
+        sb_pad(&line, lead);
         sb_append(&line, p, (size_t)(e - p));
         col += w;
         empty = 0;
         p = e;
     }
     (void)ind;
-    sb_printf(&line, "\n");
+    sb_append(&line, "\n", 1);
     if (line.oom) /* the text as it is rather than a hole in it */
         out_write(o, st, text, strlen(text)), out_write(o, st, "\n", 1);
     else
@@ -671,7 +672,7 @@ void res_wrap_text(struct out *o, enum out_stream st, const char *text, int cont
 static void fmt_num(struct strbuf *sb, double x, int sig)
 {
     char b[48];
-    sb_printf(sb, "%s", isfinite(x) ? out_num(b, sizeof b, x, sig) : "-");
+    sb_puts(sb, isfinite(x) ? out_num(b, sizeof b, x, sig) : "-");
 }
 
 /* "re ± imj" (or "re - imj", or "re" for a real number). */
@@ -700,7 +701,7 @@ static void fmt_factors(struct strbuf *sb, const double complex *r, int n, const
                       out_num(a, sizeof a, fabs(re), sig), out_num(b, sizeof b, fabs(im), sig));
             i++;
         } else if (re == 0 && im == 0) {
-            sb_printf(sb, "%s", v);
+            sb_puts(sb, v);
         } else {
             sb_printf(sb, "(%s%s%s)", v, -re >= 0 ? "+" : "-", out_num(a, sizeof a, fabs(re), sig));
         }
@@ -735,14 +736,14 @@ static void fmt_value(struct strbuf *sb, const struct res *v)
 {
     switch (v->kind) {
     case RES_NULL: sb_printf(sb, "-"); break;
-    case RES_BOOL: sb_printf(sb, "%s", v->i ? "yes" : "no"); break;
+    case RES_BOOL: sb_puts(sb, v->i ? "yes" : "no"); break;
     case RES_INT: sb_printf(sb, "%lld", v->i); break;
     case RES_NUM:
         fmt_num(sb, v->x, v->sig);
         if (v->s && isfinite(v->x))
             sb_printf(sb, " %s", v->s);
         break;
-    case RES_STR: sb_printf(sb, "%s", v->s ? v->s : ""); break;
+    case RES_STR: sb_puts(sb, v->s ? v->s : ""); break;
     case RES_POLY: fmt_poly(sb, v->c, v->n, v->s, v->sig); break;
     case RES_ROOTS: fmt_factors(sb, v->r, v->n, v->s, v->sig); break;
     case RES_ZPK:
@@ -766,7 +767,7 @@ static void fmt_cell(struct strbuf *sb, const struct res_col *col, const struct 
         /* escaped before the columns are measured (io/out.h); out_write would do it after */
         char *esc = out_escape_needed(c->s, strlen(c->s)) ? out_escape(c->s, strlen(c->s), NULL)
                                                           : NULL;
-        sb_printf(sb, "%s", esc ? esc : c->s);
+        sb_puts(sb, esc ? esc : c->s);
         free(esc);
         break;
     }
@@ -783,7 +784,7 @@ static void fmt_cell(struct strbuf *sb, const struct res_col *col, const struct 
 /* The text header of a column: "head unit" (complex columns: head alone). */
 static void col_head(struct strbuf *sb, const struct res_col *c)
 {
-    sb_printf(sb, "%s", c->head ? c->head : c->key);
+    sb_puts(sb, c->head ? c->head : c->key);
     if (c->unit && c->kind != RES_C_CPLX)
         sb_printf(sb, " %s", c->unit);
 }
@@ -796,7 +797,7 @@ static void note_rows(const struct res_table *t, struct strbuf *sb, int r)
         struct res_cell *c = &t->cell[r * t->ncol + j];
         if (c->kind == RES_CELL_MISSING)
             continue;
-        sb_printf(sb, "%s", j == 1 ? " (" : j > 1 ? ", " : "");
+        sb_puts(sb, j == 1 ? " (" : j > 1 ? ", " : "");
         fmt_cell(sb, &t->col[j], c);
     }
     if (t->ncol > 1)
@@ -873,7 +874,7 @@ static void text_table(const struct res *tab, struct out *o, int width)
             last = ord[jj];
     for (int r = 0; r <= t->nrow && nc; r++) {
         struct strbuf sb = {0};
-        sb_printf(&sb, "%*s", RES_INDENT, "");
+        sb_pad(&sb, RES_INDENT);
         int first = 1;
         for (int jj = 0; jj < nc; jj++) {
             int j = ord[jj];
@@ -910,19 +911,24 @@ static void text_table(const struct res *tab, struct out *o, int width)
                     p = brk;
                     while (*p == ' ')
                         p++;
-                    if (*p)
-                        sb_printf(&sb, "\n%*s", at, "");
+                    if (*p) {
+                        sb_append(&sb, "\n", 1);
+                        sb_pad(&sb, at);
+                    }
                 }
                 continue;
             }
-            if (t->col[j].right)
-                sb_printf(&sb, "%*s%s", pad, "", s);
-            else
-                sb_printf(&sb, "%s%*s", s, j == last ? 0 : pad, "");
+            if (t->col[j].right) {
+                sb_pad(&sb, pad);
+                sb_puts(&sb, s);
+            } else {
+                sb_puts(&sb, s);
+                sb_pad(&sb, j == last ? 0 : pad);
+            }
         }
         while (sb.len > 0 && sb.s[sb.len - 1] == ' ')
             sb.s[--sb.len] = 0;
-        sb_printf(&sb, "\n");
+        sb_append(&sb, "\n", 1);
         out_write(o, OUT_STDOUT, sb_str(&sb), sb.len);
         done(o, &sb);
     }
@@ -990,7 +996,7 @@ static void text_rec(const struct res *r, struct out *o, int width)
         if (over && RES_INDENT + dwidth(sb_str(&sb)) > width) {
             /* a transfer function too long for one line: the poles under the zeros */
             struct strbuf den = {0};
-            sb_printf(&den, "%s", over + 1);
+            sb_puts(&den, over + 1);
             sb.s[over - sb.s] = 0;
             wrap(o, sb_str(&sb), RES_INDENT, cont, width);
             wrap(o, sb_str(&den), cont, cont, width);
@@ -1280,7 +1286,7 @@ static void csv_field(struct strbuf *sb, const char *s)
 {
     size_t n = strlen(s);
     if (!strpbrk(s, ",\"\r\n") && !(n && (s[0] == ' ' || s[n - 1] == ' '))) {
-        sb_printf(sb, "%s", s);
+        sb_puts(sb, s);
         return;
     }
     sb_printf(sb, "\"");
@@ -1379,7 +1385,7 @@ static void csv_num(struct strbuf *sb, double x)
 static void csv_head(struct strbuf *sb, const char *key, const char *unit)
 {
     struct strbuf h = {0};
-    sb_printf(&h, "%s", key);
+    sb_puts(&h, key);
     if (unit)
         sb_printf(&h, " [%s]", unit);
     sb->oom |= h.oom;
@@ -1433,7 +1439,7 @@ static void csv_table_to(const struct res *tab, struct chunk *ch)
             csv_head(sb, c->key2, c->unit);
         }
     }
-    sb_printf(sb, "\n");
+    sb_append(sb, "\n", 1);
     if (t->spool) {
         if (spool_rows_csv(t->spool, t, ord, ch))
             ch->bad = 1;
@@ -1524,8 +1530,8 @@ static void flat(struct strbuf *sb, const char *path, json_t *j)
         else if (json_is_real(j))
             csv_num(sb, json_real_value(j));
         else if (json_is_boolean(j))
-            sb_printf(sb, "%s", json_is_true(j) ? "true" : "false");
-        sb_printf(sb, "\n");
+            sb_puts(sb, json_is_true(j) ? "true" : "false");
+        sb_append(sb, "\n", 1);
     }
 }
 
@@ -1548,9 +1554,9 @@ void res_notes_text(const struct res *r, const char *prefix, struct strbuf *sb)
         return;
     if (r->kind == RES_TABLE && r->t->note_label)
         for (int i = 0; i < r->t->nrow; i++) {
-            sb_printf(sb, "%s", prefix);
+            sb_puts(sb, prefix);
             note_rows(r->t, sb, i);
-            sb_printf(sb, "\n");
+            sb_append(sb, "\n", 1);
         }
     if (r->kind == RES_REC) {
         for (int i = 0; i < r->nfield; i++)
