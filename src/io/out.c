@@ -204,13 +204,94 @@ void out_eprintf(struct out *o, const char *fmt, ...)
     va_end(ap);
 }
 
+/* The digits of x to sig figures are x 10^k rounded in long double (64-bit mantissa;
+ * 10^k exact for k <= 27, the product off by at most a few 2^-64 of itself, under 1e-9 of
+ * the last digit for sig <= 10), which is the correctly rounded decimal unless the product
+ * lies within 1e-6 of a tie; then, and for the magnitudes %g writes with an exponent
+ * (exponent < -4 or >= sig), printf itself (C11 7.21.6.1 for %g). */
+int out_fmt_g(char *buf, size_t len, double x, int sig)
+{
+    double ax = fabs(x);
+    if (sig < 1 || sig > 10 || len < 32 || !isfinite(x))
+        return snprintf(buf, len, "%.*g", sig, x);
+    if (x == 0)
+        return snprintf(buf, len, signbit(x) ? "-0" : "0");
+    if (!(ax >= 1e-4 && ax < 1e10))
+        return snprintf(buf, len, "%.*g", sig, x);
+    long long lo = 1, hi;
+    for (int i = 1; i < sig; i++)
+        lo *= 10;
+    hi = lo * 10;
+    int e = (int)floor(log10(ax));
+    long long m = 0;
+    for (int tries = 0; tries < 3; tries++) {
+        int k = sig - 1 - e; /* sig - 10 .. sig + 3 */
+        long double p = 1;
+        for (int i = 0; i < (k < 0 ? -k : k); i++)
+            p *= 10;
+        long double y = k >= 0 ? (long double)ax * p : (long double)ax / p;
+        m = (long long)y;
+        long double f = y - (long double)m;
+        if (fabsl(f - 0.5L) < 1e-6L)
+            return snprintf(buf, len, "%.*g", sig, x); /* near a tie: printf decides */
+        if (f > 0.5L)
+            m++;
+        if (m >= hi) {
+            e++;
+            continue;
+        }
+        if (m < lo) {
+            e--;
+            continue;
+        }
+        break;
+    }
+    if (m < lo || m >= hi || e < -4 || e >= sig)
+        return snprintf(buf, len, "%.*g", sig, x); /* the exponent form */
+    char d[12];
+    for (int i = sig - 1; i >= 0; i--) {
+        d[i] = (char)('0' + m % 10);
+        m /= 10;
+    }
+    int nd = sig; /* trailing zeros of the fraction go (%g) */
+    int n = 0;
+    if (x < 0)
+        buf[n++] = '-';
+    if (e >= 0) {
+        int ip = e + 1;
+        while (nd > ip && d[nd - 1] == '0')
+            nd--;
+        for (int i = 0; i < ip; i++)
+            buf[n++] = d[i];
+        if (nd > ip) {
+            buf[n++] = '.';
+            for (int i = ip; i < nd; i++)
+                buf[n++] = d[i];
+        }
+    } else {
+        while (nd > 0 && d[nd - 1] == '0')
+            nd--;
+        buf[n++] = '0';
+        buf[n++] = '.';
+        for (int i = 0; i < -e - 1; i++)
+            buf[n++] = '0';
+        for (int i = 0; i < nd; i++)
+            buf[n++] = d[i];
+    }
+    buf[n] = 0;
+    return n;
+}
+
 char *out_num(char *buf, size_t len, double x, int sig)
 {
     if (isnan(x)) {
         snprintf(buf, len, "-");
         return buf;
     }
-    snprintf(buf, len, "%.*g", sig, x);
+    if (len >= 32)
+        out_fmt_g(buf, len, x, sig);
+    else
+        snprintf(buf, len, "%.*g", sig, x);
     if (strcmp(buf, "-0") == 0)
         snprintf(buf, len, "0");
     return buf;

@@ -51,6 +51,11 @@ void out_write(struct out *o, enum out_stream st, const char *s, size_t len);
 int out_escape_needed(const char *s, size_t n);
 char *out_escape(const char *s, size_t n, size_t *len);
 
+/* x as printf's "%.SIGg" writes it, into buf (len >= 32), fast for the common magnitudes
+ * and 1 <= sig <= 10 without printf (which the text and CSV sinks would call for each
+ * number). Returns the length. */
+int out_fmt_g(char *buf, size_t len, double x, int sig);
+
 /* x with sig significant digits into buf ("-" for NAN, no "-0"); returns buf. */
 char *out_num(char *buf, size_t len, double x, int sig);
 

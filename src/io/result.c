@@ -1295,80 +1295,11 @@ static void csv_field(struct strbuf *sb, const char *s)
     sb_printf(sb, "\"");
 }
 
-/* x as printf's "%.10g" writes it, into buf (at least 32 bytes), fast for the common
- * magnitudes 1e-4 <= |x| < 1e10 (a sweep's CSV has millions of numbers, and printf's exact
- * decimal conversion dominated its export): the ten digits are x * 10^k rounded in long
- * double (64-bit mantissa; 10^k exact for k <= 27, the product off by at most 2^-64 of
- * itself), which is the correctly rounded decimal unless the product lies within 1e-6 of
- * a tie; then, and for every other magnitude, printf itself. Returns the length. */
+/* x as printf's "%.10g" writes it, into buf (at least 32 bytes): out_fmt_g (io/out.h),
+ * fast for a sweep's CSV of millions of numbers. Returns the length. */
 static int fmt_g10(char *buf, double x)
 {
-    double ax = fabs(x);
-    if (x == 0 && !signbit(x))
-        return snprintf(buf, 32, "0");
-    if (!(ax >= 1e-4 && ax < 1e10))
-        return snprintf(buf, 32, "%.10g", x);
-    int e = (int)floor(log10(ax));
-    long double y = 0;
-    long long m = 0;
-    for (int tries = 0; tries < 3; tries++) {
-        int k = 9 - e; /* -0 .. 13 */
-        long double p = 1;
-        for (int i = 0; i < (k < 0 ? -k : k); i++)
-            p *= 10;
-        y = k >= 0 ? (long double)ax * p : (long double)ax / p;
-        m = (long long)y;
-        long double f = y - (long double)m;
-        if (fabsl(f - 0.5L) < 1e-6L)
-            return snprintf(buf, 32, "%.10g", x); /* near a tie: printf decides */
-        if (f > 0.5L)
-            m++;
-        if (m >= 10000000000LL) {
-            if (e == 9)
-                return snprintf(buf, 32, "%.10g", x); /* 1e10: exponent form */
-            e++;
-            continue;
-        }
-        if (m < 1000000000LL) {
-            e--;
-            continue;
-        }
-        break;
-    }
-    if (m < 1000000000LL || m >= 10000000000LL || e < -4 || e > 9)
-        return snprintf(buf, 32, "%.10g", x);
-    char d[11];
-    for (int i = 9; i >= 0; i--) {
-        d[i] = (char)('0' + m % 10);
-        m /= 10;
-    }
-    int nd = 10; /* trailing zeros of the fraction go (%g) */
-    int n = 0;
-    if (x < 0)
-        buf[n++] = '-';
-    if (e >= 0) {
-        int ip = e + 1;
-        while (nd > ip && d[nd - 1] == '0')
-            nd--;
-        for (int i = 0; i < ip; i++)
-            buf[n++] = d[i];
-        if (nd > ip) {
-            buf[n++] = '.';
-            for (int i = ip; i < nd; i++)
-                buf[n++] = d[i];
-        }
-    } else {
-        while (nd > 0 && d[nd - 1] == '0')
-            nd--;
-        buf[n++] = '0';
-        buf[n++] = '.';
-        for (int i = 0; i < -e - 1; i++)
-            buf[n++] = '0';
-        for (int i = 0; i < nd; i++)
-            buf[n++] = d[i];
-    }
-    buf[n] = 0;
-    return n;
+    return out_fmt_g(buf, 32, x, 10);
 }
 
 /* A number as CSV: ten significant figures (as JSON), empty for NAN. */

@@ -5,6 +5,8 @@
 #include "io/vehfile.h"
 #include "testutil.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +20,38 @@ static const char GOOD[] = "; a comment\n"
                            "Nb = 2\n"
                            "Nr = -0.2\n"
                            "Lp = -1\n";
+
+/* out_fmt_g writes what printf's "%.SIGg" writes, byte for byte: 200,000 seeded random
+ * doubles over every magnitude its fast path takes and beyond (1e-7 .. 1e12, both signs),
+ * at every figure count 1 to 10 and 11 (printf's); the figures' ties (0.5 of the last
+ * digit: 0.125 at 2 figures, 2.5 at 1), powers of ten and their neighbours, zeros. */
+START_TEST(fmt_g_as_printf)
+{
+    char a[64], b[64];
+    unsigned long long st = 0x9e3779b97f4a7c15ULL;
+    for (int i = 0; i < 200000; i++) {
+        st ^= st << 13, st ^= st >> 7, st ^= st << 17;
+        double u = (double)(st >> 11) / 9007199254740992.0;
+        double x = pow(10, -7 + 19 * u) * ((st & 1) ? -1 : 1);
+        if (i % 3 == 0) /* a short decimal: the ties and exact values printf rounds */
+            x = round(x * 1e3) / 1e3;
+        int sig = 1 + (int)(st % 11);
+        out_fmt_g(a, sizeof a, x, sig);
+        snprintf(b, sizeof b, "%.*g", sig, x);
+        ck_assert_msg(strcmp(a, b) == 0, "%.17g at %d: %s, printf %s", x, sig, a, b);
+    }
+    static const double edge[] = {0.125, 2.5, 0.5, 1.5, 9.5, 99.5, 0.00015, 1e-4, 1e10, 9.9999999995e9,
+                                  1, 10, 100, 0.1, 0.001, 123456789.5, 0, -0.0, 0.0001, 1e9};
+    for (size_t i = 0; i < sizeof edge / sizeof *edge; i++)
+        for (int sig = 1; sig <= 11; sig++)
+            for (int k = -1; k <= 1; k++) {
+                double x = k ? nextafter(edge[i], k * INFINITY) : edge[i];
+                out_fmt_g(a, sizeof a, x, sig);
+                snprintf(b, sizeof b, "%.*g", sig, x);
+                ck_assert_msg(strcmp(a, b) == 0, "%.17g at %d: %s, printf %s", x, sig, a, b);
+            }
+}
+END_TEST
 
 START_TEST(parse_good)
 {
@@ -223,6 +257,7 @@ int main(void)
 {
     Suite *s = suite_create("io");
     TCase *tc = tcase_create("vehfile");
+    tcase_add_test(tc, fmt_g_as_printf);
     tcase_add_test(tc, parse_good);
     tcase_add_test(tc, parse_statespace);
     tcase_add_loop_test(tc, parse_bad, 0, (int)(sizeof BAD / sizeof BAD[0]));
