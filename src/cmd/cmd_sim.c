@@ -69,18 +69,19 @@ static int parse_time(struct cmd_ctx *c, const struct model *mo, const char *w,
 
 const char *const cmd_sim_kinds[] = {"initial", "step", "impulse", "doublet", NULL};
 
-/* The initial conditions STATE=VALUE from argv[*i] on. 0, or -1 with c->err. */
-static int parse_x0(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int *i,
-                    struct sim_spec *sp, const char *usage)
+/* The initial conditions w[0..n-1] (STATE=VALUE each) of model mo into sp. 0, or -1 with
+ * c->err. */
+static int spec_x0(struct cmd_ctx *c, const struct model *mo, const char *const *w, int n,
+                   struct sim_spec *sp)
 {
-    for (; *i < argc && strchr(argv[*i], '='); (*i)++) {
-        const char *w = argv[*i], *eq = strchr(w, '=');
+    for (int k = 0; k < n; k++) {
+        const char *eq = strchr(w[k], '=');
         char name[MODEL_LABEL_MAX];
-        size_t n = (size_t)(eq - w);
-        if (n == 0 || n >= sizeof name)
-            return cmd_fail(c, "bad initial condition '%s' (STATE=VALUE)", w);
-        memcpy(name, w, n);
-        name[n] = 0;
+        size_t len = eq ? (size_t)(eq - w[k]) : 0;
+        if (len == 0 || len >= sizeof name)
+            return cmd_fail(c, "bad initial condition '%s' (STATE=VALUE)", w[k]);
+        memcpy(name, w[k], len);
+        name[len] = 0;
         if (model_state(mo, name) < 0)
             return cmd_fail(c, "model '%s' has no state '%s'", mo->name, name);
         double x;
@@ -92,9 +93,53 @@ static int parse_x0(struct cmd_ctx *c, const struct model *mo, int argc, char **
         snprintf(sp->x0_name[sp->nx0], MODEL_LABEL_MAX, "%s", name);
         sp->x0[sp->nx0++] = x;
     }
-    if (sp->nx0 == 0)
-        return cmd_fail(c, "missing initial condition STATE=VALUE (usage: %s)", usage);
     return 0;
+}
+
+/* The initial conditions STATE=VALUE from argv[*i] on. 0, or -1 with c->err. */
+static int parse_x0(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int *i,
+                    struct sim_spec *sp, const char *usage)
+{
+    int first = *i;
+    while (*i < argc && strchr(argv[*i], '='))
+        (*i)++;
+    if (*i == first)
+        return cmd_fail(c, "missing initial condition STATE=VALUE (usage: %s)", usage);
+    return spec_x0(c, mo, (const char *const *)argv + first, *i - first, sp);
+}
+
+/* The input (an input of model mo or a gust it takes) into sp, amplitude 1. 0, or -1 with
+ * c->err. */
+static int spec_input(struct cmd_ctx *c, const struct model *mo, const char *in,
+                      struct sim_spec *sp)
+{
+    /* a gust u_w, v_w, w_w: wind along the model's axes through its A matrix (core/sim.h),
+     * for the linear models of a dimensional vehicle */
+    int per_v, gust = model_input(mo, in) < 0 && sim_gust_state(mo, in, &per_v) >= 0;
+    if (gust && mo->time_unit_s > 0)
+        return cmd_fail(c, "gust %s: not for a prime-system model ('%s'); use its dimensional "
+                           "twin", in, mo->name);
+    if (gust && per_v && !(vehicle_get(c->s->veh, P_V) > 0))
+        return cmd_fail(c, "gust %s of '%s' needs the vehicle's speed V ([flight] V)", in,
+                        mo->name);
+    if (model_input(mo, in) < 0 && !gust)
+        return cmd_fail(c, "model '%s' has no input '%s'%s", mo->name, in,
+                        sim_gust_named(in)
+                            ? " (a gust needs a state u, v, w, beta or alpha to act through)"
+                            : "");
+    sp->gust_v = gust ? vehicle_get(c->s->veh, P_V) : 0;
+    snprintf(sp->input, sizeof sp->input, "%s", in);
+    sp->amp = 1;
+    return 0;
+}
+
+/* The amplitude amp of sp's input (in its unit: core/sim.h) into sp. 0, or -1 with
+ * c->err. */
+static int spec_amp(struct cmd_ctx *c, const struct model *mo, const char *amp,
+                    struct sim_spec *sp)
+{
+    struct num_rule r = value_rule(c, mo, sp->input, 1);
+    return cmd_parse_number(c, amp, &r, &sp->amp);
 }
 
 /* INPUT [AMPLITUDE] (and the doublet's WIDTH) from argv[*i] on. 0, or -1 with c->err. */
@@ -103,30 +148,14 @@ static int parse_input(struct cmd_ctx *c, const struct model *mo, int argc, char
 {
     if (*i >= argc)
         return cmd_fail(c, "missing input name (usage: %s)", usage);
-    /* a gust u_w, v_w, w_w: wind along the model's axes through its A matrix (core/sim.h),
-     * for the linear models of a dimensional vehicle */
-    int per_v, gust = model_input(mo, argv[*i]) < 0 && sim_gust_state(mo, argv[*i], &per_v) >= 0;
-    if (gust && mo->time_unit_s > 0)
-        return cmd_fail(c, "gust %s: not for a prime-system model ('%s'); use its dimensional "
-                           "twin", argv[*i], mo->name);
-    if (gust && per_v && !(vehicle_get(c->s->veh, P_V) > 0))
-        return cmd_fail(c, "gust %s of '%s' needs the vehicle's speed V ([flight] V)", argv[*i],
-                        mo->name);
-    if (model_input(mo, argv[*i]) < 0 && !gust)
-        return cmd_fail(c, "model '%s' has no input '%s'%s", mo->name, argv[*i],
-                        sim_gust_named(argv[*i])
-                            ? " (a gust needs a state u, v, w, beta or alpha to act through)"
-                            : "");
-    sp->gust_v = gust ? vehicle_get(c->s->veh, P_V) : 0;
-    snprintf(sp->input, sizeof sp->input, "%s", argv[(*i)++]);
-    sp->amp = 1;
+    if (spec_input(c, mo, argv[(*i)++], sp))
+        return -1;
     /* the amplitude is optional but for a doublet: a word that starts as a number, unless
      * it names a file (a '.' after the number: "1.png") */
     const char *a = *i < argc ? argv[*i] : "";
     size_t n = numparse_span(a);
     if (n > 0 && !strchr(a + n, '.')) {
-        struct num_rule r = value_rule(c, mo, sp->input, 1);
-        if (cmd_parse_number(c, a, &r, &sp->amp))
+        if (spec_amp(c, mo, a, sp))
             return -1;
         (*i)++;
     } else if (sp->kind == SIM_DOUBLET) {
@@ -188,8 +217,8 @@ static int spec_kind(struct cmd_ctx *c, const char *w, struct sim_spec *sp,
     return cmd_fail(c, "unknown response '%s' (initial, step, impulse or doublet)", w);
 }
 
-/* The words after a spec's response, from argv[i] on: tmax T and dt DT, and for plots
- * (ex != NULL) 'with', state names of mo and a file. A nonlinear response (axis: "lat" or
+/* The words after a spec's response, from argv[i] on: tmax T and dt DT, 'with', state
+ * names of mo and a file (into *ex). A nonlinear response (axis: "lat" or
  * "lon", else NULL) is drawn 'with linear' only. 0, or -1 with c->err. */
 static int spec_tail(struct cmd_ctx *c, const struct model *mo, int argc, char **argv, int i,
                      struct sim_spec *sp, struct cmdsim_extra *ex, const char *usage,
@@ -206,8 +235,6 @@ static int spec_tail(struct cmd_ctx *c, const struct model *mo, int argc, char *
                 return -1;
             *(w[0] == 't' ? &sp->tmax : &sp->dt) = x;
             i++;
-        } else if (!ex) {
-            return cmd_fail(c, "unexpected argument '%s' (usage: %s)", w, usage);
         } else if (strcmp(w, "with") == 0 && axis) {
             if (i + 1 >= argc || strcmp(argv[i + 1], "linear") != 0)
                 return cmd_fail(c, "a nonlinear response is drawn 'with linear' (the "
@@ -243,8 +270,7 @@ static int spec_tail(struct cmd_ctx *c, const struct model *mo, int argc, char *
 int cmdsim_parse(struct cmd_ctx *c, int argc, char **argv, struct sim_spec *sp,
                  struct cmdsim_extra *ex)
 {
-    const char *usage = ex ? "plot time SIMSPEC [with MODEL,...] [STATE...] [FILE]"
-                           : "sim initial|step|impulse|doublet MODEL ARGS... [tmax T] [dt DT]";
+    const char *usage = "plot time SIMSPEC [with MODEL,...] [STATE...] [FILE]";
     if (argc < 2) {
         memset(sp, 0, sizeof *sp);
         return cmd_fail(c, "missing argument (usage: %s)", usage);
@@ -263,6 +289,53 @@ int cmdsim_parse(struct cmd_ctx *c, int argc, char **argv, struct sim_spec *sp,
     if (spec_tail(c, mo, argc, argv, i, sp, ex, usage, NULL))
         return -1;
     return k;
+}
+
+/* ---- sim's sub-commands: a response's words as their templates bind them ------------- */
+
+/* The response's own words bound in a (STATE=VALUE..., or INPUT [AMPLITUDE] and the
+ * doublet's WIDTH) of model mo into sp, whose kind is set. 0, or -1 with c->err. */
+static int spec_args(struct cmd_ctx *c, const struct model *mo, const struct cmd_args *a,
+                     struct sim_spec *sp)
+{
+    if (sp->kind == SIM_INITIAL) {
+        const char *w[CMD_ARGS_MAX];
+        int n = 0;
+        for (const char *t; n < CMD_ARGS_MAX && (t = args_nth(a, "STATE", n));)
+            w[n++] = t;
+        return spec_x0(c, mo, w, n, sp);
+    }
+    if (spec_input(c, mo, args_str(a, "INPUT"), sp))
+        return -1;
+    if (args_has(a, "AMPLITUDE") && spec_amp(c, mo, args_str(a, "AMPLITUDE"), sp))
+        return -1;
+    if (sp->kind == SIM_DOUBLET &&
+        parse_time(c, mo, "the doublet width", args_str(a, "WIDTH"), &sp->width))
+        return -1;
+    return 0;
+}
+
+/* tmax T and dt DT bound in a (in the words' order) into sp, over its defaults. 0, or -1
+ * with c->err. */
+static int spec_args_times(struct cmd_ctx *c, const struct model *mo, const struct cmd_args *a,
+                           struct sim_spec *sp)
+{
+    for (int i = 0; i < a->n; i++) {
+        int tmax = strcmp(a->v[i].key, "tmax") == 0;
+        if ((tmax || strcmp(a->v[i].key, "dt") == 0) &&
+            parse_time(c, mo, a->v[i].key, a->v[i].val, tmax ? &sp->tmax : &sp->dt))
+            return -1;
+    }
+    return 0;
+}
+
+/* The response kind named w (cmd_sim_kinds). */
+static enum sim_kind kind_named(const char *w)
+{
+    int i = 0;
+    while (cmd_sim_kinds[i + 1] && strcmp(w, cmd_sim_kinds[i]) != 0)
+        i++;
+    return (enum sim_kind)i;
 }
 
 int cmdsim_is_gust(const struct sim_spec *sp)
@@ -356,18 +429,22 @@ static void peak_row(struct res *pk, const struct sim_result *r, int j, const ch
     res_set_num(pk, 4, fin * scale);
 }
 
-static int sim_nonlinear(struct cmd_ctx *c);
-
-/* sim KIND MODEL ... (sim nonlinear KIND ...: sim_nonlinear) */
+/* sim initial|step|impulse|doublet MODEL ...: the run of those sub-commands (the kind is
+ * the sub-command's name; sim nonlinear is sim_nonlinear's) */
 int cmd_sim(struct cmd_ctx *c)
 {
-    if (c->argc > 0 && strcmp(c->argv[0], "nonlinear") == 0)
-        return sim_nonlinear(c);
     struct sim_spec sp;
-    int k = cmdsim_parse(c, c->argc, c->argv, &sp, NULL);
+    memset(&sp, 0, sizeof sp);
+    sp.kind = kind_named(c->sub->name);
+    int k = cmd_need_model(c, args_str(c->args, "MODEL"));
     if (k < 0)
         return -1;
     const struct model *mo = &c->s->an->model[k];
+    if (spec_args(c, mo, c->args, &sp))
+        return -1;
+    sim_defaults(&c->s->an->modes[k], &sp.tmax, &sp.dt);
+    if (spec_args_times(c, mo, c->args, &sp))
+        return -1;
     /* a prime-system model runs in its own time s' = t U0/l: tmax, dt, the doublet width
      * and every time printed are in s' */
     int prime = mo->time_unit_s > 0;
@@ -452,8 +529,6 @@ int cmd_sim(struct cmd_ctx *c)
 
 /* ---- nonlinear responses (sim nonlinear, plot time nonlinear) ------------------------- */
 
-static const char *const nl_usage =
-    "sim nonlinear initial|step|impulse|doublet [lon|lat] ARGS... [tmax T] [dt DT]";
 static const char *const nl_plot_usage =
     "plot time nonlinear initial|step|impulse|doublet [lon|lat] ARGS... [with linear] "
     "[STATE...] [FILE]";
@@ -475,22 +550,17 @@ static int nl_axis_of(const char *w)
     return -1;
 }
 
-int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case *nc,
-                    struct cmdsim_extra *ex)
+/* Sets up nc (its sp's kind set) for the vehicle's nonlinear response: the axis named
+ * (axis "lat" or "lon"), else the axis of first, the first state or input named (NULL:
+ * none, lat). 0, or -1 with c->err. */
+static int nl_begin(struct cmd_ctx *c, struct nlsim_case *nc, const char *axis,
+                    const char *first)
 {
-    const char *usage = ex ? nl_plot_usage : nl_usage;
-    if (argc < 1) {
-        memset(&nc->sp, 0, sizeof nc->sp);
-        return cmd_fail(c, "missing response (usage: %s)", usage);
-    }
-    if (spec_kind(c, argv[0], &nc->sp, ex))
-        return -1;
-    int i = 1, ax = 1, lat = 1;
-    if (i < argc && (strcmp(argv[i], "lat") == 0 || strcmp(argv[i], "lon") == 0)) {
-        lat = argv[i][1] == 'a';
-        i++;
-    } else if (i < argc) {
-        ax = nl_axis_of(argv[i]); /* < 0: an error unless the axes couple (below) */
+    int ax = 1, lat = 1;
+    if (axis) {
+        lat = axis[1] == 'a';
+    } else if (first) {
+        ax = nl_axis_of(first); /* < 0: an error unless the axes couple (below) */
         lat = ax != 0;
     }
     const struct vehicle *v = c->s->veh;
@@ -500,36 +570,46 @@ int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case 
         free(err);
         return -1;
     }
-    if (nc->full && i > 1)
+    if (nc->full && axis)
         return cmd_fail(c, "%s trims with its wings not level ([trim] turn %g deg/s, beta %g "
                            "deg): the axes couple and the response is in full12's states, not "
                            "%s's (give no axis)",
-                        v->name, nc->turn * 180 / M_PI, nc->beta * 180 / M_PI, argv[1]);
+                        v->name, nc->turn * 180 / M_PI, nc->beta * 180 / M_PI, axis);
     if (!nc->full && ax < 0)
         return cmd_fail(c, "'%s' is neither lon nor lat, nor a state or input of them "
                            "(lat: r beta p phi, dA dR, winds v_w w_e; lon: u w q theta, "
                            "dE dT, winds u_w w_w w_n w_d)",
-                        argv[1]);
+                        first);
+    return 0;
+}
+
+/* Refuses input in (NULL: none) of nc's response when it is a wind the axis takes no part
+ * of. 0, or -1 with c->err. */
+static int nl_wind(struct cmd_ctx *c, const struct nlsim_case *nc, const char *in)
+{
     const struct model *mo = nc->mo;
-    if (nc->sp.kind != SIM_INITIAL && i < argc && wind_named(argv[i]) &&
-        model_input(mo, argv[i]) < 0) {
-        if (nc->full)
-            return cmd_fail(c, "wind %s: with the wings not level the response is in full12's "
-                               "states, whose winds are w_n, w_e, w_d",
-                            argv[i]);
-        /* the winds with a part in this axis's states at the trim (nlsim_case_init) */
-        char list[64] = "";
-        const struct model *am = nlsim_axis_model(nc);
-        for (int k = am->m; k < mo->m; k++)
-            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k > am->m ? " " : "",
-                     mo->input[k]);
-        return cmd_fail(c, "wind %s has no part in the %s axis's states at the trim (the %s "
-                           "axis takes the winds %s)",
-                        argv[i], mo->name, mo->name, list);
-    }
-    if (nc->sp.kind == SIM_INITIAL ? parse_x0(c, mo, argc, argv, &i, &nc->sp, usage)
-                                   : parse_input(c, mo, argc, argv, &i, &nc->sp, usage))
-        return -1;
+    if (nc->sp.kind == SIM_INITIAL || !in || !wind_named(in) || model_input(mo, in) >= 0)
+        return 0;
+    if (nc->full)
+        return cmd_fail(c, "wind %s: with the wings not level the response is in full12's "
+                           "states, whose winds are w_n, w_e, w_d",
+                        in);
+    /* the winds with a part in this axis's states at the trim (nlsim_case_init) */
+    char list[64] = "";
+    const struct model *am = nlsim_axis_model(nc);
+    for (int k = am->m; k < mo->m; k++)
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k > am->m ? " " : "",
+                 mo->input[k]);
+    return cmd_fail(c, "wind %s has no part in the %s axis's states at the trim (the %s "
+                       "axis takes the winds %s)",
+                    in, mo->name, mo->name, list);
+}
+
+/* The gust's speed and the defaults of tmax and dt of nc's response (before the words
+ * that change them). 0, or -1 with c->err. */
+static int nl_defaults(struct cmd_ctx *c, struct nlsim_case *nc)
+{
+    char *err = NULL;
     if (cmdsim_is_gust(&nc->sp))
         nc->sp.gust_v = nc->V;
     if (nlsim_case_defaults(nc, &err)) {
@@ -537,8 +617,13 @@ int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case 
         free(err);
         return -1;
     }
-    if (spec_tail(c, mo, argc, argv, i, &nc->sp, ex, usage, mo->name))
-        return -1;
+    return 0;
+}
+
+/* Refuses a time grid of nc's response the integration does not take. 0, or -1 with
+ * c->err. */
+static int nl_grid(struct cmd_ctx *c, const struct nlsim_case *nc)
+{
     double npts = floor(nc->sp.tmax / nc->sp.dt + 1e-9) + 1;
     if (!(nc->sp.dt <= nc->sp.tmax))
         return cmd_fail(c, "dt (%g s) must not exceed tmax (%g s)", nc->sp.dt, nc->sp.tmax);
@@ -546,6 +631,32 @@ int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case 
         return cmd_fail(c, "too many time points (%.10g; at most %d): raise dt or lower tmax",
                         npts, SIM_MAX_POINTS);
     return 0;
+}
+
+int cmdsim_nl_parse(struct cmd_ctx *c, int argc, char **argv, struct nlsim_case *nc,
+                    struct cmdsim_extra *ex)
+{
+    const char *usage = nl_plot_usage;
+    if (argc < 1) {
+        memset(&nc->sp, 0, sizeof nc->sp);
+        return cmd_fail(c, "missing response (usage: %s)", usage);
+    }
+    if (spec_kind(c, argv[0], &nc->sp, ex))
+        return -1;
+    int i = 1;
+    const char *axis = NULL;
+    if (i < argc && (strcmp(argv[i], "lat") == 0 || strcmp(argv[i], "lon") == 0))
+        axis = argv[i++];
+    if (nl_begin(c, nc, axis, !axis && i < argc ? argv[i] : NULL) ||
+        nl_wind(c, nc, i < argc ? argv[i] : NULL))
+        return -1;
+    const struct model *mo = nc->mo;
+    if (nc->sp.kind == SIM_INITIAL ? parse_x0(c, mo, argc, argv, &i, &nc->sp, usage)
+                                   : parse_input(c, mo, argc, argv, &i, &nc->sp, usage))
+        return -1;
+    if (nl_defaults(c, nc) || spec_tail(c, mo, argc, argv, i, &nc->sp, ex, usage, mo->name))
+        return -1;
+    return nl_grid(c, nc);
 }
 
 void cmdsim_vert_note(const struct nlsim_case *nc, int i, int greek, char *buf, size_t len)
@@ -586,11 +697,26 @@ void cmdsim_vert_notes(const struct nlsim_case *nc, struct res *r)
         res_note(r, "and %d more passes or near misses of the vertical", nc->nvert - 4);
 }
 
-/* sim nonlinear KIND [lon|lat] ... */
+/* sim nonlinear KIND [lon|lat] ...: the run of that sub-command */
 static int sim_nonlinear(struct cmd_ctx *c)
 {
     static struct nlsim_case nc;
-    if (cmdsim_nl_parse(c, c->argc - 1, c->argv + 1, &nc, NULL))
+    const struct cmd_args *w = c->args;
+    memset(&nc.sp, 0, sizeof nc.sp);
+    nc.sp.kind = args_has(w, "initial")   ? SIM_INITIAL
+                 : args_has(w, "doublet") ? SIM_DOUBLET
+                                          : kind_named(args_str(w, "step|impulse"));
+    const char *axis = args_str(w, "AXIS");
+    const char *in = nc.sp.kind == SIM_INITIAL ? NULL : args_str(w, "INPUT");
+    const char *first = in ? in : args_str(w, "STATE");
+    if (!axis && (strcmp(first, "lat") == 0 || strcmp(first, "lon") == 0)) {
+        char u[CMD_USAGE_MAX]; /* the axis alone: what should follow it is missing */
+        return cmd_fail(c, "missing %s after %s (usage: %s)", in ? "INPUT" : "STATE=VALUE",
+                        first, cmd_usage(c->cmd, c->sub, u, sizeof u));
+    }
+    if (nl_begin(c, &nc, axis, axis ? NULL : first) ||
+        nl_wind(c, &nc, in) || spec_args(c, nc.mo, w, &nc.sp) || nl_defaults(c, &nc) ||
+        spec_args_times(c, nc.mo, w, &nc.sp) || nl_grid(c, &nc))
         return -1;
     struct sim_result r;
     char *err = NULL;
@@ -690,15 +816,33 @@ static int sim_nonlinear(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_sim = {
     .name = "sim",
-    .min_args = 2,
-    .max_args = -1,
-    .args = "initial MODEL STATE=VALUE... [tmax T] [dt DT]"
-            " | step|impulse MODEL INPUT [AMPLITUDE] [tmax T] [dt DT]"
-            " | doublet MODEL INPUT AMPLITUDE WIDTH [tmax T] [dt DT]"
-            " | nonlinear initial [AXIS] STATE=VALUE... [tmax T] [dt DT]"
-            " | nonlinear step|impulse [AXIS] INPUT [AMPLITUDE] [tmax T] [dt DT]"
-            " | nonlinear doublet [AXIS] INPUT AMPLITUDE WIDTH [tmax T] [dt DT]",
-    .usage = "sim initial|step|impulse|doublet MODEL ARGS... [tmax T] [dt DT]",
+    .subs = (const struct cmd_desc *const[]){
+        &(const struct cmd_desc){.name = "initial",
+                                 .args = "MODEL STATE=VALUE... [tmax T] [dt DT]",
+                                 .summary = "the free response from initial conditions",
+                                 .run = cmd_sim},
+        &(const struct cmd_desc){.name = "step",
+                                 .args = "MODEL INPUT [AMPLITUDE] [tmax T] [dt DT]",
+                                 .summary = "the response to a step of one input",
+                                 .run = cmd_sim},
+        &(const struct cmd_desc){.name = "impulse",
+                                 .args = "MODEL INPUT [AMPLITUDE] [tmax T] [dt DT]",
+                                 .summary = "the response to an impulse of one input",
+                                 .run = cmd_sim},
+        &(const struct cmd_desc){.name = "doublet",
+                                 .args = "MODEL INPUT AMPLITUDE WIDTH [tmax T] [dt DT]",
+                                 .summary = "+AMPLITUDE for WIDTH, then -AMPLITUDE for WIDTH",
+                                 .run = cmd_sim},
+        &(const struct cmd_desc){.name = "nonlinear",
+                                 .args = "initial [AXIS] STATE=VALUE... [tmax T] [dt DT]"
+                                         " | step|impulse [AXIS] INPUT [AMPLITUDE] [tmax T]"
+                                         " [dt DT]"
+                                         " | doublet [AXIS] INPUT AMPLITUDE WIDTH [tmax T]"
+                                         " [dt DT]",
+                                 .summary = "the same responses of the nonlinear rigid body",
+                                 .run = sim_nonlinear},
+        NULL},
+    .sub_noun = "response",
     .summary = "Time response of a model to initial conditions, a step, an impulse or a doublet.",
     .help = "initial MODEL STATE=VALUE...: the free response from initial conditions.\n"
             "step|impulse MODEL INPUT [AMPLITUDE]: the response to a step or impulse of one\n"
@@ -752,6 +896,5 @@ const struct cmd_desc cmd_desc_sim = {
                                       "sim nonlinear initial lat beta=5deg tmax 20",
                                       "sim nonlinear doublet dE 2deg 1 tmax 10",
                                       "sim nonlinear step lat v_w 5 tmax 20", NULL},
-    .run = cmd_sim,
     .flags = CMD_NEEDS_VEHICLE | CMD_RESULT,
 };

@@ -20,7 +20,7 @@
 /* The commands whose handlers still read argv and keep their hand-written usage; the pass
  * that converts them empties this list. */
 static const char *const legacy[] = {"set", "reset", "undo", "redo", "diff", "trim",
-                                     "linearize", "sweep", "shape", "sim", "plot", "assert",
+                                     "linearize", "sweep", "shape", "plot", "assert",
                                      NULL};
 
 static int is_legacy(const char *name)
@@ -53,23 +53,25 @@ static struct session *load(const char *file)
 }
 
 /* The usage the template gives: NAME FORM | NAME FORM ..., sub-commands after the
- * command's own words. */
+ * command's own words (each form of a sub-command's: "sim nonlinear initial ... | sim
+ * nonlinear step|impulse ..."). */
 static void expected_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char *buf,
                            size_t n)
 {
-    char tpl[CMD_TEMPLATE_MAX];
+    char head[CMD_TEMPLATE_MAX];
     const char *t = d->args ? d->args : "";
+    snprintf(head, sizeof head, "%s", d->name);
     if (sub) {
-        snprintf(tpl, sizeof tpl, "%s%s%s%s%s", d->args ? d->args : "",
-                 d->args && *d->args ? " " : "", sub->name, *sub->args ? " " : "", sub->args);
-        t = tpl;
+        snprintf(head, sizeof head, "%s%s%s %s", d->name, d->args && *d->args ? " " : "",
+                 d->args ? d->args : "", sub->name);
+        t = sub->args;
     }
     size_t len = 0;
     buf[0] = 0;
     for (const char *p = t;;) {
         const char *e = strstr(p, " | ");
         int fl = (int)(e ? (size_t)(e - p) : strlen(p));
-        len += (size_t)snprintf(buf + len, n - len, "%s%s%s%.*s", len ? " | " : "", d->name,
+        len += (size_t)snprintf(buf + len, n - len, "%s%s%s%.*s", len ? " | " : "", head,
                                 fl ? " " : "", fl, p);
         if (!e)
             break;
@@ -112,7 +114,9 @@ START_TEST(usage_from_template)
         char line[300], *t;
         snprintf(line, sizeof line, "help %s", d->name);
         ck_assert_int_eq(run(s, line, &t), 0);
-        ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s' in %s", d->name, got, t);
+        for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
+            memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
+        ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s'", d->name, got);
         free(t);
     }
     char *t;
@@ -358,6 +362,45 @@ START_TEST(sub_commands)
 }
 END_TEST
 
+/* sim's responses are sub-commands: step and impulse share one run and tell their kind by
+ * the sub-command's name, an unknown one is refused with sim's usage, and sim nonlinear's
+ * axis alone says what is missing after it. */
+START_TEST(sim_subs)
+{
+    const struct cmd_desc *sim = cmd_find("sim", NULL);
+    char *err = NULL;
+    ck_assert_str_eq(cmd_find_sub(sim, "imp", &err)->name, "impulse");
+    ck_assert_str_eq(cmd_find_sub(sim, "n", &err)->name, "nonlinear");
+    struct session *s = load("vehicles/bizjet.veh");
+    char *t;
+    ck_assert_int_eq(run(s, "sim impulse dr dR tmax 2", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "impulse response of dr, dR impulse"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim step dr dR 2deg tmax 2 dt 0.5", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "step response of dr, dR step 2 deg; t = 0 to 2 s, dt = "
+                                    "0.5 s (5 points)"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim sideways lat", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "test:1: sim: unknown response 'sideways' (usage: sim "
+                                    "initial MODEL"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim doublet lat dA 2deg", &t), 1);
+    ck_assert_str_eq(t, "test:1: sim: missing argument (usage: sim doublet MODEL INPUT "
+                        "AMPLITUDE WIDTH [tmax T] [dt DT])\n");
+    free(t);
+    session_free(s);
+    s = load("tests/data/coef6.veh");
+    ck_assert_int_eq(run(s, "sim nonlinear initial lon", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "test:1: sim: missing STATE=VALUE after lon (usage: sim "
+                                    "nonlinear initial [AXIS] STATE=VALUE..."));
+    free(t);
+    ck_assert_int_eq(run(s, "sim nonlinear impulse lat dA 1deg tmax 1 dt 0.5", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "nonlinear impulse response (lat axis)"));
+    free(t);
+    session_free(s);
+}
+END_TEST
+
 /* A word naming a linearized model marks the session (edits' reports then follow those
  * models), from what the analysis says it is: by a name-only command (modes) or any other;
  * other words do not. */
@@ -390,6 +433,7 @@ int main(void)
     tcase_add_test(tc, parser_errors);
     tcase_add_test(tc, parser_by_names);
     tcase_add_test(tc, sub_commands);
+    tcase_add_test(tc, sim_subs);
     tcase_add_test(tc, linearized_named);
     suite_add_tcase(s, tc);
     return run_suite(s);

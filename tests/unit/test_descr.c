@@ -211,6 +211,8 @@ START_TEST(help_has_examples)
         char line[256], *t;
         snprintf(line, sizeof line, "help %s", (*d)->name);
         ck_assert_int_eq(run(s, line, &t), 0);
+        for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
+            memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
         char usage[CMD_USAGE_MAX];
         ck_assert_msg(strstr(t, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
                       "help %s: no usage", (*d)->name);
