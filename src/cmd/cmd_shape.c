@@ -16,8 +16,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SHAPE_USAGE "shape MODEL [MODE] [norm STATE]"
-
 const char *shape_disp_unit(const char *state, int us, int prime, double *scale)
 {
     switch (shape_state_kind(state)) {
@@ -316,26 +314,13 @@ static int shape_rows(struct res *t, const struct shape_cols *k, const struct mo
 
 int cmd_shape(struct cmd_ctx *c)
 {
-    int k = cmd_need_model(c, c->argv[0]);
+    int k = cmd_need_model(c, args_str(c->args, "MODEL"));
     if (k < 0)
         return -1;
     const struct analysis *an = c->s->an;
     const struct model *mo = &an->model[k];
     const struct modes *ms = &an->modes[k];
-    const char *want = NULL, *norm = NULL;
-    for (int i = 1; i < c->argc; i++) {
-        const char *w = c->argv[i];
-        if (!strcmp(w, "norm")) {
-            if (i + 1 >= c->argc)
-                return cmd_fail(c, "norm needs a state of '%s' (usage: " SHAPE_USAGE ")",
-                                mo->name);
-            norm = c->argv[++i];
-        } else if (!want) {
-            want = w;
-        } else {
-            return cmd_fail(c, "unexpected argument '%s' (usage: " SHAPE_USAGE ")", w);
-        }
-    }
+    const char *want = args_str(c->args, "MODE"), *norm = args_str(c->args, "norm");
     if (want && !find_mode(c, k, want))
         return -1;
     int ref = -1;
@@ -494,10 +479,7 @@ int cmd_plot_shape(struct cmd_ctx *c)
 
 const struct cmd_desc cmd_desc_shape = {
     .name = "shape",
-    .min_args = 1,
-    .max_args = 4,
     .args = "MODEL [MODE] [norm STATE]",
-    .usage = SHAPE_USAGE,
     .summary = "Mode shapes: each mode's eigenvector per state (magnitude, phase), "
                "participation and the classic ratios.",
     .help = "Each mode's right eigenvector normalized to one state (norm STATE; default: the\n"

@@ -20,7 +20,7 @@
 /* The commands whose handlers still read argv and keep their hand-written usage; the pass
  * that converts them empties this list. */
 static const char *const legacy[] = {"set", "reset", "undo", "redo", "diff", "trim",
-                                     "linearize", "sweep", "shape", "plot", "assert",
+                                     "linearize", "sweep", "plot", "assert",
                                      NULL};
 
 static int is_legacy(const char *name)
@@ -401,6 +401,24 @@ START_TEST(sim_subs)
 }
 END_TEST
 
+/* shape's [MODE] and [norm STATE] come in any order, each once. */
+START_TEST(shape_words)
+{
+    struct session *s = load("vehicles/bizjet.veh");
+    char *t, *u;
+    ck_assert_int_eq(run(s, "shape lat dutch_roll norm phi", &t), 0);
+    ck_assert_int_eq(run(s, "shape lat norm phi dutch_roll", &u), 0);
+    ck_assert_str_eq(t, u);
+    free(t);
+    free(u);
+    ck_assert_int_eq(run(s, "shape lat norm", &t), 1);
+    ck_assert_str_eq(t, "test:1: shape: missing STATE after norm (usage: shape MODEL [MODE] "
+                        "[norm STATE])\n");
+    free(t);
+    session_free(s);
+}
+END_TEST
+
 /* A word naming a linearized model marks the session (edits' reports then follow those
  * models), from what the analysis says it is: by a name-only command (modes) or any other;
  * other words do not. */
@@ -434,6 +452,7 @@ int main(void)
     tcase_add_test(tc, parser_by_names);
     tcase_add_test(tc, sub_commands);
     tcase_add_test(tc, sim_subs);
+    tcase_add_test(tc, shape_words);
     tcase_add_test(tc, linearized_named);
     suite_add_tcase(s, tc);
     return run_suite(s);
