@@ -12,6 +12,7 @@
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 int cmd_form_parse(const char *tpl, int k, struct cmd_form *f, char **err)
@@ -198,18 +199,29 @@ const char *cmd_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char
         put(buf, n, &len, d->args);
     }
     int same = 1;
+    size_t all = 0; /* the line with every sub-command's words */
     for (const struct cmd_desc *const *sp = d->subs; *sp && sp[1]; sp++)
         same &= strcmp((*sp)->args ? (*sp)->args : "", sp[1]->args ? sp[1]->args : "") == 0;
+    for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
+        all += strlen((*sp)->name) + 2 + ((*sp)->args ? strlen((*sp)->args) : 0);
+        if ((*sp)->args && strstr((*sp)->args, " | "))
+            all = SIZE_MAX / 2; /* a sub-command of several forms: not on one line */
+    }
+    /* too long to read as one line (sim): the names, then ARGS..., which help spells out
+     * for each */
+    int names_only = !same && len + all > CMD_USAGE_LINE;
     put(buf, n, &len, " ");
     for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
         if (sp != d->subs)
             put(buf, n, &len, "|");
         put(buf, n, &len, (*sp)->name);
-        if (!same && (*sp)->args && *(*sp)->args) {
+        if (!same && !names_only && (*sp)->args && *(*sp)->args) {
             put(buf, n, &len, " ");
             put(buf, n, &len, (*sp)->args);
         }
     }
+    if (names_only)
+        put(buf, n, &len, " ARGS...");
     if (same && d->subs[0] && d->subs[0]->args && *d->subs[0]->args) {
         put(buf, n, &len, " ");
         put(buf, n, &len, d->subs[0]->args);

@@ -15,6 +15,7 @@ struct num_rule;
 #define CMD_FORM_MAX 32   /* words in one form of a template */
 #define CMD_TEMPLATE_MAX 4096 /* the longest template, sub-commands expanded */
 #define CMD_USAGE_MAX 1024    /* the longest usage line */
+#define CMD_USAGE_LINE 72     /* a usage with sub-commands longer than this names them only */
 
 /* One word of an argument template: literal text or choices "a|b" (kind NULL), or a kind
  * (text is its name, upper case). */
