@@ -320,7 +320,8 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
             return 0;
         }
     } else if ((m->reserved[w] && strcmp(tk->kind, "TEXT") != 0) ||
-               (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2))) {
+               (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2)) ||
+               (!m->strict && !tk->list && !cmd_kind_form_fits(tk->kind, word))) {
         fail_at(m, w, 'u');
         return 0;
     }
@@ -373,9 +374,9 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
     }
     int minw = -1, maxw = 0;
     unsigned char known[CMD_ARGS_MAX] = {0}; /* word i is a literal of some form */
-    /* first with the words checked against the session's names, then any word a kind; of
-     * the forms that fit, the one whose literals took the most words ('record off' is
-     * the form 'off', not a FILE named off) */
+    /* first with the words checked against the session's names, then any word of its
+     * kind's form (a number for N) a kind; of the forms that fit, the one whose literals
+     * took the most words ('record off' is the form 'off', not a FILE named off) */
     struct cmd_args *best = malloc(sizeof *best);
     int best_lit = -1;
     if (!best) {

@@ -83,7 +83,8 @@ struct cmd_args {
 /* Parses argv[0..argc-1] by template tpl into *a. A word fits a kind when the session
  * knows it as one (cmd_kind_fits: a model, a state of the model named before...); when no
  * form fits so, any word fits a kind (the handler then says what is wrong with it, as
- * "unknown model"), never one the form spells out (with, tmax, -f). Returns 0, or -1 with
+ * "unknown model") that has its kind's form (a number for N: cmd_kind_form_fits), never
+ * one the form spells out (with, tmax, -f). Returns 0, or -1 with
  * *err allocated: "missing argument", "too many arguments", "unknown option '-x'" or
  * "unexpected argument 'x'" (the caller adds the usage). s may be NULL (any word fits). */
 int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *const *argv,

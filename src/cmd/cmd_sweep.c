@@ -22,9 +22,17 @@
 #include <string.h>
 #include <unistd.h>
 
+/* The usage the plots' sweeps (cmdsweep_range, cmdsweep_grid: 'plot locus', 'plot sweep',
+ * 'plot contour', which read their words themselves) end their messages with; 'sweep'
+ * itself gives the one generated from its template. */
 #define SWEEP_USAGE                                                                            \
     "sweep NAME FROM TO [N] [log] [MODEL...] | sweep NAME1 A B [N1] [log] NAME2 C D [N2] "   \
     "[log] of MODEL MODE QUANTITY"
+
+/* The two forms of sweep's template: one parameter, and the grid of two. */
+#define SWEEP_ONE_FORM "PARAM VALUE VALUE [N] [log] [MODEL...]"
+#define SWEEP_GRID_FORM                                                                        \
+    "PARAM VALUE VALUE [N] [log] PARAM VALUE VALUE [N] [log] of MODEL MODE QUANTITY"
 
 /* ---- parsing --------------------------------------------------------------------------- */
 
@@ -50,8 +58,9 @@ static int is_count(const char *w)
     return n > 0 && w[n] == 0;
 }
 
-/* The parameter called name for a sweep, or NULL with c->err. */
-static const struct param *sweepable(struct cmd_ctx *c, const char *name)
+/* The parameter called name for a sweep, or NULL with c->err (usage: the usage line its
+ * message ends with). */
+static const struct param *sweepable(struct cmd_ctx *c, const char *name, const char *usage)
 {
     const struct param *p = vehicle_param_lookup(c->s->veh, name);
     if (!p) {
@@ -61,7 +70,7 @@ static const struct param *sweepable(struct cmd_ctx *c, const char *name)
         else
             cmd_fail(c, "unknown parameter '%s' (a numeric parameter of the vehicle: see 'show "
                         "derivatives'; usage: %s)",
-                     name, SWEEP_USAGE);
+                     name, usage);
         return NULL;
     }
     if (p->kind != PK_NUM) {
@@ -96,21 +105,18 @@ static int parse_end(struct cmd_ctx *c, const struct param *p, const char *what,
     return cmd_parse_number(c, text, &r, x);
 }
 
-int cmdsweep_range(struct cmd_ctx *c, int argc, char **argv, int *i, int defn,
-                   struct cmdsweep_range *r)
+int cmdsweep_range_words(struct cmd_ctx *c, const char *name, const char *from,
+                         const char *to, const char *n, int log, int defn, const char *usage,
+                         struct cmdsweep_range *r)
 {
     memset(r, 0, sizeof *r);
-    if (*i + 3 > argc)
-        return cmd_fail(c, "missing argument: a sweep needs NAME FROM TO (usage: %s)",
-                        SWEEP_USAGE);
-    if (!(r->p = sweepable(c, argv[*i])))
+    if (!(r->p = sweepable(c, name, usage)))
         return -1;
-    if (parse_end(c, r->p, "FROM", argv[*i + 1], &r->from) ||
-        parse_end(c, r->p, "TO", argv[*i + 2], &r->to))
+    if (parse_end(c, r->p, "FROM", from, &r->from) || parse_end(c, r->p, "TO", to, &r->to))
         return -1;
     if (r->from == r->to)
         return cmd_fail(c, "FROM and TO of %s are the same (%s): nothing to sweep", r->p->name,
-                        argv[*i + 1]);
+                        from);
     char *err = NULL;
     if (vehicle_check_value(r->p->id, r->from, &err) ||
         vehicle_check_value(r->p->id, r->to, &err)) {
@@ -118,31 +124,69 @@ int cmdsweep_range(struct cmd_ctx *c, int argc, char **argv, int *i, int defn,
         free(err);
         return -1;
     }
-    *i += 3;
     r->n = defn;
-    if (*i < argc && is_count(argv[*i])) {
+    if (n && is_count(n)) {
         double x;
         struct num_rule nr = {.kind = NUM_INT, .name = "the number of points N",
                               .range = NR_CLOSED, .min = 2, .max = SWEEP_MAX_POINTS};
-        if (numparse(argv[*i], &nr, &x, &err)) {
-            cmd_fail(c, "%s (usage: %s)", err, SWEEP_USAGE);
+        if (numparse(n, &nr, &x, &err)) {
+            cmd_fail(c, "%s (usage: %s)", err, usage);
             free(err);
             return -1;
         }
         r->n = (int)x;
-        (*i)++;
-    } else if (*i < argc && numparse_span(argv[*i]) > 0 && !strchr(argv[*i], '.')) {
-        return cmd_fail(c, "bad number of points '%s': N is a whole number from 2 to %d",
-                        argv[*i], SWEEP_MAX_POINTS);
+    } else if (n) {
+        return cmd_fail(c, "bad number of points '%s': N is a whole number from 2 to %d", n,
+                        SWEEP_MAX_POINTS);
     }
-    if (*i < argc && strcmp(argv[*i], "log") == 0) {
+    if (log) {
         r->log = 1;
-        (*i)++;
         if (!(r->from * r->to > 0))
             return cmd_fail(c, "log spacing of %s needs two nonzero ends of one sign (got %g "
                                "and %g)",
                             r->p->name, r->from, r->to);
     }
+    return 0;
+}
+
+int cmdsweep_range_args(struct cmd_ctx *c, const struct cmd_args *a, int k, int defn,
+                        const char *usage, struct cmdsweep_range *r)
+{
+    /* N and log belong to the range whose PARAM came last before them */
+    const char *n = NULL;
+    int log = 0, params = 0;
+    for (int i = 0; i < a->n; i++) {
+        params += strcmp(a->v[i].key, "PARAM") == 0;
+        if (params == k + 1 && strcmp(a->v[i].key, "N") == 0)
+            n = a->v[i].val;
+        if (params == k + 1 && strcmp(a->v[i].key, "log") == 0)
+            log = 1;
+    }
+    const char *name = args_nth(a, "PARAM", k), *from = args_nth(a, "VALUE", 2 * k),
+               *to = args_nth(a, "VALUE", 2 * k + 1);
+    if (!name || !from || !to) /* the template gives them: not reached */
+        return cmd_fail(c, "missing argument (usage: %s)", usage);
+    return cmdsweep_range_words(c, name, from, to, n, log, defn, usage, r);
+}
+
+int cmdsweep_range(struct cmd_ctx *c, int argc, char **argv, int *i, int defn,
+                   struct cmdsweep_range *r)
+{
+    memset(r, 0, sizeof *r);
+    if (*i + 3 > argc)
+        return cmd_fail(c, "missing argument: a sweep needs NAME FROM TO (usage: %s)",
+                        SWEEP_USAGE);
+    const char *name = argv[*i], *from = argv[*i + 1], *to = argv[*i + 2], *n = NULL;
+    int j = *i + 3, log = 0;
+    /* a word that starts as a number is N, a bad one if it is not a whole number ("3x";
+     * "3.x" is a name) */
+    if (j < argc && (is_count(argv[j]) || (numparse_span(argv[j]) > 0 && !strchr(argv[j], '.'))))
+        n = argv[j++];
+    if (j < argc && strcmp(argv[j], "log") == 0)
+        log = 1, j++;
+    if (cmdsweep_range_words(c, name, from, to, n, log, defn, SWEEP_USAGE, r))
+        return -1;
+    *i = j;
     return 0;
 }
 
@@ -740,24 +784,25 @@ static int thin_result(struct sweep_sink *k, struct sweep_result *sum, struct sw
     return 0;
 }
 
-/* The one-parameter sweep from argv[i] on: the models named after the range. */
-static int sweep_1d(struct cmd_ctx *c, const struct cmdsweep_range *rg, int i)
+/* The one-parameter sweep of the range rg over the models named (none: every model). */
+static int sweep_1d(struct cmd_ctx *c, const struct cmdsweep_range *rg,
+                    const char *const *named, int nnamed)
 {
     const char *models[ANALYSIS_MAX_MODELS];
     int nm = 0;
-    for (; i < c->argc; i++) {
+    for (int i = 0; i < nnamed; i++) {
         /* an approximation missing at the vehicle's value now may exist along the sweep
          * (the engine refuses one that exists at none of its points) */
-        int missing_now = analysis_find(c->s->an, c->argv[i]) < 0 &&
-                          analysis_why_missing(c->s->an, c->argv[i]);
-        if (!missing_now && cmd_need_model(c, c->argv[i]) < 0)
+        int missing_now = analysis_find(c->s->an, named[i]) < 0 &&
+                          analysis_why_missing(c->s->an, named[i]);
+        if (!missing_now && cmd_need_model(c, named[i]) < 0)
             return -1;
         for (int j = 0; j < nm; j++)
-            if (strcmp(models[j], c->argv[i]) == 0)
-                return cmd_fail(c, "model '%s' named twice", c->argv[i]);
+            if (strcmp(models[j], named[i]) == 0)
+                return cmd_fail(c, "model '%s' named twice", named[i]);
         if (nm >= ANALYSIS_MAX_MODELS)
             return cmd_fail(c, "too many models (at most %d)", ANALYSIS_MAX_MODELS);
-        models[nm++] = c->argv[i];
+        models[nm++] = named[i];
     }
     /* the rows for JSON and export (cmd_run_result runs the handler without c->cmd) in a
      * spool, written as the points come; text shows the decimated tables */
@@ -885,21 +930,12 @@ static int grid_stride(int n, int max)
     return s < 1 ? 1 : s;
 }
 
-int cmdsweep_grid(struct cmd_ctx *c, int argc, char **argv, int *i, struct sweep_grid *g,
-                  struct cmdsweep_range *r1, struct cmdsweep_range *r2)
+int cmdsweep_grid_run(struct cmd_ctx *c, const struct cmdsweep_range *r1,
+                      const struct cmdsweep_range *r2, const char *model, const char *mode,
+                      const char *q, struct sweep_grid *g)
 {
-    if (cmdsweep_range(c, argc, argv, i, CMDSWEEP_DEFAULT_GRID_N, r1) ||
-        cmdsweep_range(c, argc, argv, i, CMDSWEEP_DEFAULT_GRID_N, r2))
-        return -1;
     if (r1->p == r2->p)
         return cmd_fail(c, "a grid needs two different parameters (%s twice)", r1->p->name);
-    if (*i < argc && strcmp(argv[*i], "of") == 0)
-        (*i)++;
-    if (*i + 3 > argc)
-        return cmd_fail(c, "missing argument: a grid needs MODEL MODE QUANTITY after the two "
-                           "ranges (usage: %s)",
-                        SWEEP_USAGE);
-    const char *model = argv[*i], *mode = argv[*i + 1], *q = argv[*i + 2];
     /* an approximation missing at the vehicle's value now may exist over the grid, as in
      * a sweep of one parameter */
     int missing_now = analysis_find(c->s->an, model) < 0 && analysis_why_missing(c->s->an, model);
@@ -924,7 +960,6 @@ int cmdsweep_grid(struct cmd_ctx *c, int argc, char **argv, int *i, struct sweep
     if ((double)r1->n * r2->n > SWEEP_MAX_POINTS)
         return cmd_fail(c, "a grid of %d x %d points exceeds the limit of %d points",
                         r1->n, r2->n, SWEEP_MAX_POINTS);
-    *i += 3;
     const char *models[1] = {model};
     struct sweep_spec s1 = {r1->p->id, r1->from, r1->to, r1->n, r1->log, models, 1};
     char *err = NULL;
@@ -940,17 +975,37 @@ int cmdsweep_grid(struct cmd_ctx *c, int argc, char **argv, int *i, struct sweep
     return 0;
 }
 
-static int sweep_2d(struct cmd_ctx *c)
+int cmdsweep_grid(struct cmd_ctx *c, int argc, char **argv, int *i, struct sweep_grid *g,
+                  struct cmdsweep_range *r1, struct cmdsweep_range *r2)
+{
+    if (cmdsweep_range(c, argc, argv, i, CMDSWEEP_DEFAULT_GRID_N, r1) ||
+        cmdsweep_range(c, argc, argv, i, CMDSWEEP_DEFAULT_GRID_N, r2))
+        return -1;
+    if (r1->p == r2->p)
+        return cmd_fail(c, "a grid needs two different parameters (%s twice)", r1->p->name);
+    if (*i < argc && strcmp(argv[*i], "of") == 0)
+        (*i)++;
+    if (*i + 3 > argc)
+        return cmd_fail(c, "missing argument: a grid needs MODEL MODE QUANTITY after the two "
+                           "ranges (usage: %s)",
+                        SWEEP_USAGE);
+    if (cmdsweep_grid_run(c, r1, r2, argv[*i], argv[*i + 1], argv[*i + 2], g))
+        return -1;
+    *i += 3;
+    return 0;
+}
+
+/* The grid of the words parsed by the template's second form. */
+static int sweep_2d(struct cmd_ctx *c, const char *usage)
 {
     struct sweep_grid g;
     struct cmdsweep_range r1, r2;
-    int i = 0;
-    if (cmdsweep_grid(c, c->argc, c->argv, &i, &g, &r1, &r2))
+    const struct cmd_args *w = c->args;
+    if (cmdsweep_range_args(c, w, 0, CMDSWEEP_DEFAULT_GRID_N, usage, &r1) ||
+        cmdsweep_range_args(c, w, 1, CMDSWEEP_DEFAULT_GRID_N, usage, &r2) ||
+        cmdsweep_grid_run(c, &r1, &r2, args_str(w, "MODEL"), args_str(w, "MODE"),
+                          args_str(w, "QUANTITY"), &g))
         return -1;
-    if (i < c->argc) {
-        sweep_grid_free(&g);
-        return cmd_fail(c, "unexpected argument '%s' (usage: %s)", c->argv[i], SWEEP_USAGE);
-    }
     int bulk = !c->cmd || c->o->json, csv = !c->cmd;
     struct res *res = c->result = res_rec();
     if (!res) {
@@ -1037,31 +1092,60 @@ static int sweep_2d(struct cmd_ctx *c)
 
 int cmd_sweep(struct cmd_ctx *c)
 {
-    for (int i = 0; i < c->argc; i++)
-        if (strcmp(c->argv[i], "of") == 0)
-            return sweep_2d(c);
+    char usage[CMD_USAGE_MAX];
+    cmd_usage(&cmd_desc_sweep, NULL, usage, sizeof usage);
+    const struct cmd_args *a = c->args;
+    if (a->form == 1)
+        return sweep_2d(c, usage);
+    /* the first form with a word 'of': a grid whose words do not fit the second (words
+     * missing after 'of', or one too many), which the first form's MODEL... took */
+    for (int i = 0; i < a->n; i++)
+        if (strcmp(a->v[i].key, "MODEL") == 0 && strcmp(a->v[i].val, "of") == 0) {
+            char *w[CMD_ARGS_MAX], *err = NULL;
+            struct cmd_args g;
+            for (int k = 0; k < a->n; k++)
+                w[k] = (char *)a->v[k].val;
+            if (cmd_args_parse(SWEEP_GRID_FORM, c->s, a->n, w, &g, &err) == 0) /* not reached */
+                err_set(&err, "unexpected argument 'of'");
+            /* words after a whole grid: the first of them named */
+            for (int m = a->n - 1; err && strcmp(err, "too many arguments") == 0 && m > 0; m--) {
+                char *e2 = NULL;
+                if (cmd_args_parse(SWEEP_GRID_FORM, c->s, m, w, &g, &e2) == 0) {
+                    free(err);
+                    err = NULL;
+                    err_set(&err, "unexpected argument '%s'", w[m]);
+                }
+                free(e2);
+            }
+            int missing = err && strcmp(err, "missing argument") == 0;
+            cmd_fail(c, "%s%s (usage: %s)", err ? err : "out of memory",
+                     missing ? ": a grid needs MODEL MODE QUANTITY after the two ranges" : "",
+                     usage);
+            free(err);
+            return -1;
+        }
     struct cmdsweep_range rg;
-    int i = 0;
-    if (cmdsweep_range(c, c->argc, c->argv, &i, CMDSWEEP_DEFAULT_N, &rg))
+    if (cmdsweep_range_args(c, a, 0, CMDSWEEP_DEFAULT_N, usage, &rg))
         return -1;
-    return sweep_1d(c, &rg, i);
+    const char *named[CMD_ARGS_MAX];
+    int nn = 0;
+    for (const char *m; (m = args_nth(a, "MODEL", nn));)
+        named[nn++] = m;
+    return sweep_1d(c, &rg, named, nn);
 }
 
 /* ---- descriptor (listed in cmd.c's cmd_commands) --------------------------------------- */
 
 const struct cmd_desc cmd_desc_sweep = {
     .name = "sweep",
-    .min_args = 3,
-    .max_args = -1,
-    .args = "PARAM VALUE VALUE [N] [log] [MODEL...]"
-            " | PARAM VALUE VALUE [N] [log] PARAM VALUE VALUE [N] [log] of MODEL MODE QUANTITY",
-    .usage = "sweep NAME FROM TO [N] [log] [MODEL...] | sweep ... of MODEL MODE QTY",
+    .args = SWEEP_ONE_FORM " | " SWEEP_GRID_FORM,
     .summary = "The modes of the models while one parameter varies (root loci), or one "
                "quantity over a grid of two.",
-    .help = "NAME is any numeric parameter of the vehicle's table ('show derivatives': a\n"
+    .help = "PARAM is any numeric parameter of the vehicle's table ('show derivatives': a\n"
             "derivative or coefficient, V, rho, a mass or inertia, ...; not the entries of a\n"
-            "[statespace] matrix), FROM and TO its ends in the file's unit (angles in deg, or\n"
-            "with rad), N the points (default " CMD_STR(CMDSWEEP_DEFAULT_N) ", both ends "
+            "[statespace] matrix), the VALUEs its ends FROM and TO in the file's unit\n"
+            "(angles in deg, or with rad), N the points (default " CMD_STR(CMDSWEEP_DEFAULT_N)
+            ", both ends\n"
             "included; at most " CMD_STR(SWEEP_MAX_POINTS) "),\n"
             "'log' spaces them logarithmically. Every model (but the linearized full12,\n"
             "lon6, lat6), or the MODELs named, is rebuilt and solved at each value over a\n"
@@ -1086,7 +1170,8 @@ const struct cmd_desc cmd_desc_sweep = {
             "of re im wd wn zeta period tau t_half t_double n_half) it sweeps a grid of two\n"
             "parameters (default " CMD_STR(CMDSWEEP_DEFAULT_GRID_N) " points each): text shows "
             "a part of the matrix, JSON\n"
-            "\"values\", \"values2\" and \"grid\" (a row per value of NAME2), CSV a row per point.\n"
+            "\"values\", \"values2\" and \"grid\" (a row per value of the second PARAM), CSV a\n"
+            "row per point.\n"
             "From " CMD_STR(SWEEP_THREAD_MIN) " points on a sweep runs on two threads (two cores); "
             "Ctrl-C cancels it.\n"
             "JSON and export keep the points in a temporary file ($TMPDIR or /tmp, removed\n"

@@ -20,9 +20,23 @@ struct cmdsweep_range {
     int log;               /* logarithmic spacing */
 };
 
+/* The range of the words NAME FROM TO, n (NULL: defn points) and log into *r. 0, or -1
+ * with c->err (an unknown or non-numeric parameter, one that does not apply, a bad
+ * number, FROM == TO, N not between 2 and SWEEP_MAX_POINTS, log spacing across zero), the
+ * messages about the words ending with "(usage: USAGE)". */
+int cmdsweep_range_words(struct cmd_ctx *c, const char *name, const char *from,
+                         const char *to, const char *n, int log, int defn, const char *usage,
+                         struct cmdsweep_range *r);
+
+/* The k-th (0-based) range of the words a parsed by a template of "PARAM VALUE VALUE [N]
+ * [log]" ranges, as cmdsweep_range_words: its N and log those after its PARAM, before
+ * the next. */
+int cmdsweep_range_args(struct cmd_ctx *c, const struct cmd_args *a, int k, int defn,
+                        const char *usage, struct cmdsweep_range *r);
+
 /* Parses "NAME FROM TO [N] [log]" from argv[*i] on (defn points without N) into *r,
- * advancing *i. 0, or -1 with c->err (an unknown or non-numeric parameter, one that does
- * not apply, a bad number, FROM == TO, N not between 2 and SWEEP_MAX_POINTS). */
+ * advancing *i, as cmdsweep_range_words (for the plots that read their words
+ * themselves). */
 int cmdsweep_range(struct cmd_ctx *c, int argc, char **argv, int *i, int defn,
                    struct cmdsweep_range *r);
 
@@ -55,6 +69,13 @@ const char *cmdsweep_gap_text(const struct cmd_ctx *c, const struct sweep_result
  * some point share a group. grp[b] is branch b's group (numbered in order of first
  * branch); returns the number of groups. */
 int cmdsweep_groups(const struct sweep_result *r, int *grp);
+
+/* Runs the grid of QUANTITY q of mode of model over the ranges r1 and r2 into *g (free
+ * with sweep_grid_free). 0, or -1 with c->err (one parameter twice, an unknown model, mode
+ * or quantity, too many points, the engine's message). */
+int cmdsweep_grid_run(struct cmd_ctx *c, const struct cmdsweep_range *r1,
+                      const struct cmdsweep_range *r2, const char *model, const char *mode,
+                      const char *q, struct sweep_grid *g);
 
 /* Parses "NAME1 A B [N1] [log] NAME2 C D [N2] [log] [of] MODEL MODE QUANTITY" from
  * argv[*i] on and runs the grid into *g (free with sweep_grid_free), the ranges into *r1,

@@ -11,6 +11,7 @@
 #include "cmd/options.h"
 #include "core/err.h"
 #include "core/sim.h"
+#include "io/numparse.h"
 
 #include <dirent.h>
 #include <stdlib.h>
@@ -392,6 +393,16 @@ static int v_axis(const struct session *s, const struct actx *x, const char *w, 
     return strcmp(w, "lat") == 0 || strcmp(w, "lon") == 0;
 }
 
+/* N: a count, a word that reads as a number ("51", "2.5", "-4", "3x" but not "3.x": a
+ * number with a stray letter is a bad count, not a model's name); whether it is a whole
+ * number in range is the command's to say. */
+static int v_count(const struct session *s, const struct actx *x, const char *w, int eq)
+{
+    (void)s, (void)x, (void)eq;
+    size_t n = numparse_span(w);
+    return n > 0 && (w[n] == 0 || !strchr(w, '.'));
+}
+
 static const struct kind kinds[] = {
     {"MODEL", k_models, v_model, 'm'},
     {"FULLMODEL", k_fullmodels, v_model, 'm'},
@@ -419,7 +430,7 @@ static const struct kind kinds[] = {
     {"T", NULL, NULL, 0},
     {"DT", NULL, NULL, 0},
     {"TOL", NULL, NULL, 0},
-    {"N", NULL, NULL, 0},
+    {"N", NULL, v_count, 0},
     {"TEXT", NULL, NULL, 0},
     {NULL, NULL, NULL, 0},
 };
@@ -497,6 +508,14 @@ int cmd_kind_fits(const struct session *s, const char *kind, int eq, const char 
         x->option = o ? (int)(o - cmd_options) : -1;
     }
     return 1;
+}
+
+int cmd_kind_form_fits(const char *kind, const char *w)
+{
+    /* the kinds whose check is of the word alone, not of the session's names: N */
+    const struct kind *k = kind_find(kind);
+    struct actx ax = {-1, -1};
+    return !k || k->valid != v_count || v_count(NULL, &ax, w, 0);
 }
 
 int cmd_kind_known(const char *kind)

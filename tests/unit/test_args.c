@@ -20,7 +20,7 @@
 /* The commands whose handlers still read argv and keep their hand-written usage; the pass
  * that converts them empties this list. */
 static const char *const legacy[] = {"set", "reset", "undo", "redo", "diff", "trim",
-                                     "linearize", "sweep", "shape", "sim", "plot", "assert",
+                                     "linearize", "shape", "sim", "plot", "assert",
                                      NULL};
 
 static int is_legacy(const char *name)
@@ -112,6 +112,9 @@ START_TEST(usage_from_template)
         char line[300], *t;
         snprintf(line, sizeof line, "help %s", d->name);
         ck_assert_int_eq(run(s, line, &t), 0);
+        /* a usage wider than the text wraps, its next lines indented by 4 */
+        for (char *q; (q = strstr(t, "\n    "));)
+            memmove(q + 1, q + 5, strlen(q + 5) + 1), *q = ' ';
         ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s' in %s", d->name, got, t);
         free(t);
     }
@@ -130,10 +133,10 @@ START_TEST(usage_from_template)
 }
 END_TEST
 
-/* A word for kind (any word: the parser alone, no session). */
+/* A word for kind (any word of its form: the parser alone, no session). */
 static const char *sample(const struct cmd_argtok *t)
 {
-    return t->eq ? "beta=1" : "x1";
+    return t->eq ? "beta=1" : strcmp(t->kind, "N") == 0 ? "11" : "x1";
 }
 
 START_TEST(every_form_parses)
@@ -305,6 +308,64 @@ START_TEST(parser_by_names)
 }
 END_TEST
 
+/* N is a word that reads as a number, with a session or without: a model's name, 'log'
+ * or a name with a dot after digits is not N; a number with a stray letter, a fraction or
+ * a negative one is (the command says it is a bad count). */
+START_TEST(parser_count)
+{
+    struct cmd_args a;
+    char *err;
+    const char *tpl = "PARAM VALUE VALUE [N] [log] [MODEL...]";
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 nosuch", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert_str_eq(args_str(&a, "MODEL"), "nosuch");
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 log", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert(args_has(&a, "log"));
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 3.x", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "3.x");
+    static const char *const counts[] = {"51", "2.5", "-4", "3x", "2e6", NULL};
+    for (int i = 0; counts[i]; i++) {
+        char line[64];
+        snprintf(line, sizeof line, "Nr -1 -2 %s lat", counts[i]);
+        ck_assert_int_eq(parse(tpl, NULL, line, &a, &err), 0);
+        ck_assert_str_eq(args_str(&a, "N"), counts[i]);
+        ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
+    }
+    ck_assert(!cmd_kind_form_fits("N", "lat"));
+    ck_assert(!cmd_kind_form_fits("N", ""));
+    ck_assert(cmd_kind_form_fits("N", "11"));
+    ck_assert(cmd_kind_form_fits("MODEL", "11"));
+    ck_assert(cmd_kind_form_fits("VALUE", "x"));
+    /* with a session: a model is not N, and the grid's N and log go with their PARAM */
+    struct session *s = load("vehicles/bizjet.veh");
+    ck_assert_int_eq(parse(tpl, s, "Nr -1 -2 lat", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
+    char *t;
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 nosuch", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "sweep: unknown model 'nosuch'"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 3x lat", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "sweep: bad number of points '3x'"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 5 lat", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, ", 5 points"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 Lp -1 -3 5 log of lat dutch_roll zeta", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "Nr from -1 1/s to -2 1/s (21) and Lp from"));
+    ck_assert_ptr_nonnull(strstr(t, "to -3 1/s (5)"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 of lat dutch_roll zeta", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "(4) and Lp"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 log of lat dutch_roll zeta", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "log spacing of Lp needs"));
+    free(t);
+    session_free(s);
+}
+END_TEST
+
 START_TEST(sub_commands)
 {
     const struct cmd_desc *show = cmd_find("show", NULL), *exp = cmd_find("export", NULL);
@@ -389,6 +450,7 @@ int main(void)
     tcase_add_test(tc, parser_kinds);
     tcase_add_test(tc, parser_errors);
     tcase_add_test(tc, parser_by_names);
+    tcase_add_test(tc, parser_count);
     tcase_add_test(tc, sub_commands);
     tcase_add_test(tc, linearized_named);
     suite_add_tcase(s, tc);

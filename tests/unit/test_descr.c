@@ -212,8 +212,13 @@ START_TEST(help_has_examples)
         snprintf(line, sizeof line, "help %s", (*d)->name);
         ck_assert_int_eq(run(s, line, &t), 0);
         char usage[CMD_USAGE_MAX];
-        ck_assert_msg(strstr(t, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
+        char *one = strdup(t); /* a usage wider than the text wraps, indented by 4 */
+        ck_assert_ptr_nonnull(one);
+        for (char *q; (q = strstr(one, "\n    "));)
+            memmove(q + 1, q + 5, strlen(q + 5) + 1), *q = ' ';
+        ck_assert_msg(strstr(one, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
                       "help %s: no usage", (*d)->name);
+        free(one);
         ck_assert_msg(strstr(t, "\nexamples:\n") != NULL, "help %s: no examples", (*d)->name);
         for (const char *const *e = (*d)->examples; *e; e++) {
             char ex[512];
