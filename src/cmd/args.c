@@ -12,6 +12,7 @@
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 int cmd_form_parse(const char *tpl, int k, struct cmd_form *f, char **err)
@@ -198,18 +199,29 @@ const char *cmd_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char
         put(buf, n, &len, d->args);
     }
     int same = 1;
+    size_t all = 0; /* the line with every sub-command's words */
     for (const struct cmd_desc *const *sp = d->subs; *sp && sp[1]; sp++)
         same &= strcmp((*sp)->args ? (*sp)->args : "", sp[1]->args ? sp[1]->args : "") == 0;
+    for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
+        all += strlen((*sp)->name) + 2 + ((*sp)->args ? strlen((*sp)->args) : 0);
+        if ((*sp)->args && strstr((*sp)->args, " | "))
+            all = SIZE_MAX / 2; /* a sub-command of several forms: not on one line */
+    }
+    /* too long to read as one line (sim): the names, then ARGS..., which help spells out
+     * for each */
+    int names_only = !same && len + all > CMD_USAGE_LINE;
     put(buf, n, &len, " ");
     for (const struct cmd_desc *const *sp = d->subs; *sp; sp++) {
         if (sp != d->subs)
             put(buf, n, &len, "|");
         put(buf, n, &len, (*sp)->name);
-        if (!same && (*sp)->args && *(*sp)->args) {
+        if (!same && !names_only && (*sp)->args && *(*sp)->args) {
             put(buf, n, &len, " ");
             put(buf, n, &len, (*sp)->args);
         }
     }
+    if (names_only)
+        put(buf, n, &len, " ARGS...");
     if (same && d->subs[0] && d->subs[0]->args && *d->subs[0]->args) {
         put(buf, n, &len, " ");
         put(buf, n, &len, d->subs[0]->args);
@@ -332,7 +344,8 @@ static int m_tok(struct match *m, int it, int t, int w, unsigned used, struct cm
             return 0;
         }
     } else if ((m->reserved[w] && strcmp(tk->kind, "TEXT") != 0) ||
-               (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2))) {
+               (m->strict && !tk->list && !cmd_kind_fits(m->s, tk->kind, tk->eq, word, &x2)) ||
+               (!m->strict && !tk->list && !cmd_kind_form_fits(tk->kind, word))) {
         fail_at(m, w, 'u');
         return 0;
     }
@@ -386,9 +399,9 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
     int minw = -1, maxw = 0;
     int free_word = 0; /* some form takes a word that follows no keyword (a kind's item) */
     unsigned char known[CMD_ARGS_MAX] = {0}; /* word i is a literal of some form */
-    /* first with the words checked against the session's names, then any word a kind; of
-     * the forms that fit, the one whose literals took the most words ('record off' is
-     * the form 'off', not a FILE named off) */
+    /* first with the words checked against the session's names, then any word of its
+     * kind's form (a number for N) a kind; of the forms that fit, the one whose literals
+     * took the most words ('record off' is the form 'off', not a FILE named off) */
     struct cmd_args *best = malloc(sizeof *best);
     int best_lit = -1;
     if (!best) {

@@ -15,6 +15,7 @@ struct num_rule;
 #define CMD_FORM_MAX 32   /* words in one form of a template */
 #define CMD_TEMPLATE_MAX 4096 /* the longest template, sub-commands expanded */
 #define CMD_USAGE_MAX 1024    /* the longest usage line */
+#define CMD_USAGE_LINE 72     /* a usage with sub-commands longer than this names them only */
 
 /* One word of an argument template: literal text or choices "a|b" (kind NULL), or a kind
  * (text is its name, upper case). */
@@ -83,7 +84,8 @@ struct cmd_args {
 /* Parses argv[0..argc-1] by template tpl into *a. A word fits a kind when the session
  * knows it as one (cmd_kind_fits: a model, a state of the model named before...); when no
  * form fits so, any word fits a kind (the handler then says what is wrong with it, as
- * "unknown model"), never one the form spells out (with, tmax, -f). Returns 0, or -1 with
+ * "unknown model") that has its kind's form (a number for N: cmd_kind_form_fits), never
+ * one the form spells out (with, tmax, -f). Returns 0, or -1 with
  * *err allocated: "missing argument", "too many arguments", "unknown option '-x'" or
  * "unexpected argument 'x'" (the caller adds the usage). s may be NULL (any word fits). */
 int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *const *argv,

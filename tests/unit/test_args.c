@@ -19,8 +19,7 @@
 
 /* The commands whose handlers still read argv and keep their hand-written usage; the pass
  * that converts them empties this list. */
-static const char *const legacy[] = {"sweep",
-                                     "shape", "sim", "plot", "assert", NULL};
+static const char *const legacy[] = {"plot", "assert", NULL};
 
 static int is_legacy(const char *name)
 {
@@ -52,23 +51,25 @@ static struct session *load(const char *file)
 }
 
 /* The usage the template gives: NAME FORM | NAME FORM ..., sub-commands after the
- * command's own words. */
+ * command's own words (each form of a sub-command's: "sim nonlinear initial ... | sim
+ * nonlinear step|impulse ..."). */
 static void expected_usage(const struct cmd_desc *d, const struct cmd_desc *sub, char *buf,
                            size_t n)
 {
-    char tpl[CMD_TEMPLATE_MAX];
+    char head[CMD_TEMPLATE_MAX];
     const char *t = d->args ? d->args : "";
+    snprintf(head, sizeof head, "%s", d->name);
     if (sub) {
-        snprintf(tpl, sizeof tpl, "%s%s%s%s%s", d->args ? d->args : "",
-                 d->args && *d->args ? " " : "", sub->name, *sub->args ? " " : "", sub->args);
-        t = tpl;
+        snprintf(head, sizeof head, "%s%s%s %s", d->name, d->args && *d->args ? " " : "",
+                 d->args ? d->args : "", sub->name);
+        t = sub->args;
     }
     size_t len = 0;
     buf[0] = 0;
     for (const char *p = t;;) {
         const char *e = strstr(p, " | ");
         int fl = (int)(e ? (size_t)(e - p) : strlen(p));
-        len += (size_t)snprintf(buf + len, n - len, "%s%s%s%.*s", len ? " | " : "", d->name,
+        len += (size_t)snprintf(buf + len, n - len, "%s%s%s%.*s", len ? " | " : "", head,
                                 fl ? " " : "", fl, p);
         if (!e)
             break;
@@ -131,10 +132,10 @@ START_TEST(usage_from_template)
 }
 END_TEST
 
-/* A word for kind (any word: the parser alone, no session). */
+/* A word for kind (any word of its form: the parser alone, no session). */
 static const char *sample(const struct cmd_argtok *t)
 {
-    return t->eq ? "beta=1" : "x1";
+    return t->eq ? "beta=1" : strcmp(t->kind, "N") == 0 ? "11" : "x1";
 }
 
 START_TEST(every_form_parses)
@@ -322,6 +323,64 @@ START_TEST(parser_by_names)
 }
 END_TEST
 
+/* N is a word that reads as a number, with a session or without: a model's name, 'log'
+ * or a name with a dot after digits is not N; a number with a stray letter, a fraction or
+ * a negative one is (the command says it is a bad count). */
+START_TEST(parser_count)
+{
+    struct cmd_args a;
+    char *err;
+    const char *tpl = "PARAM VALUE VALUE [N] [log] [MODEL...]";
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 nosuch", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert_str_eq(args_str(&a, "MODEL"), "nosuch");
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 log", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert(args_has(&a, "log"));
+    ck_assert_int_eq(parse(tpl, NULL, "Nr -1 -2 3.x", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "3.x");
+    static const char *const counts[] = {"51", "2.5", "-4", "3x", "2e6", NULL};
+    for (int i = 0; counts[i]; i++) {
+        char line[64];
+        snprintf(line, sizeof line, "Nr -1 -2 %s lat", counts[i]);
+        ck_assert_int_eq(parse(tpl, NULL, line, &a, &err), 0);
+        ck_assert_str_eq(args_str(&a, "N"), counts[i]);
+        ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
+    }
+    ck_assert(!cmd_kind_form_fits("N", "lat"));
+    ck_assert(!cmd_kind_form_fits("N", ""));
+    ck_assert(cmd_kind_form_fits("N", "11"));
+    ck_assert(cmd_kind_form_fits("MODEL", "11"));
+    ck_assert(cmd_kind_form_fits("VALUE", "x"));
+    /* with a session: a model is not N, and the grid's N and log go with their PARAM */
+    struct session *s = load("vehicles/bizjet.veh");
+    ck_assert_int_eq(parse(tpl, s, "Nr -1 -2 lat", &a, &err), 0);
+    ck_assert_ptr_null(args_str(&a, "N"));
+    ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
+    char *t;
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 nosuch", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "sweep: unknown model 'nosuch'"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 3x lat", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "sweep: bad number of points '3x'"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 5 lat", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, ", 5 points"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 Lp -1 -3 5 log of lat dutch_roll zeta", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "Nr from -1 1/s to -2 1/s (21) and Lp from"));
+    ck_assert_ptr_nonnull(strstr(t, "to -3 1/s (5)"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 of lat dutch_roll zeta", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "(4) and Lp"));
+    free(t);
+    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 log of lat dutch_roll zeta", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "log spacing of Lp needs"));
+    free(t);
+    session_free(s);
+}
+END_TEST
+
 START_TEST(sub_commands)
 {
     const struct cmd_desc *show = cmd_find("show", NULL), *exp = cmd_find("export", NULL);
@@ -375,6 +434,63 @@ START_TEST(sub_commands)
 }
 END_TEST
 
+/* sim's responses are sub-commands: step and impulse share one run and tell their kind by
+ * the sub-command's name, an unknown one is refused with sim's usage, and sim nonlinear's
+ * axis alone says what is missing after it. */
+START_TEST(sim_subs)
+{
+    const struct cmd_desc *sim = cmd_find("sim", NULL);
+    char *err = NULL;
+    ck_assert_str_eq(cmd_find_sub(sim, "imp", &err)->name, "impulse");
+    ck_assert_str_eq(cmd_find_sub(sim, "n", &err)->name, "nonlinear");
+    struct session *s = load("vehicles/bizjet.veh");
+    char *t;
+    ck_assert_int_eq(run(s, "sim impulse dr dR tmax 2", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "impulse response of dr, dR impulse"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim step dr dR 2deg tmax 2 dt 0.5", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "step response of dr, dR step 2 deg; t = 0 to 2 s, dt = "
+                                    "0.5 s (5 points)"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim sideways lat", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "test:1: sim: unknown response 'sideways' (usage: sim "
+                                    "initial|step|impulse|doublet|nonlinear ARGS...)"));
+    free(t);
+    ck_assert_int_eq(run(s, "sim doublet lat dA 2deg", &t), 1);
+    ck_assert_str_eq(t, "test:1: sim: missing argument (usage: sim doublet MODEL INPUT "
+                        "AMPLITUDE WIDTH [tmax T] [dt DT])\n");
+    free(t);
+    session_free(s);
+    s = load("tests/data/coef6.veh");
+    ck_assert_int_eq(run(s, "sim nonlinear initial lon", &t), 1);
+    ck_assert_ptr_nonnull(strstr(t, "test:1: sim: missing STATE=VALUE after lon (usage: sim "
+                                    "nonlinear initial [AXIS] STATE=VALUE..."));
+    free(t);
+    ck_assert_int_eq(run(s, "sim nonlinear impulse lat dA 1deg tmax 1 dt 0.5", &t), 0);
+    ck_assert_ptr_nonnull(strstr(t, "nonlinear impulse response (lat axis)"));
+    free(t);
+    session_free(s);
+}
+END_TEST
+
+/* shape's [MODE] and [norm STATE] come in any order, each once. */
+START_TEST(shape_words)
+{
+    struct session *s = load("vehicles/bizjet.veh");
+    char *t, *u;
+    ck_assert_int_eq(run(s, "shape lat dutch_roll norm phi", &t), 0);
+    ck_assert_int_eq(run(s, "shape lat norm phi dutch_roll", &u), 0);
+    ck_assert_str_eq(t, u);
+    free(t);
+    free(u);
+    ck_assert_int_eq(run(s, "shape lat norm", &t), 1);
+    ck_assert_str_eq(t, "test:1: shape: missing STATE after norm (usage: shape MODEL [MODE] "
+                        "[norm STATE])\n");
+    free(t);
+    session_free(s);
+}
+END_TEST
+
 /* A word naming a linearized model marks the session (edits' reports then follow those
  * models), from what the analysis says it is: by a name-only command (modes) or any other;
  * other words do not. */
@@ -406,7 +522,10 @@ int main(void)
     tcase_add_test(tc, parser_kinds);
     tcase_add_test(tc, parser_errors);
     tcase_add_test(tc, parser_by_names);
+    tcase_add_test(tc, parser_count);
     tcase_add_test(tc, sub_commands);
+    tcase_add_test(tc, sim_subs);
+    tcase_add_test(tc, shape_words);
     tcase_add_test(tc, linearized_named);
     suite_add_tcase(s, tc);
     return run_suite(s);

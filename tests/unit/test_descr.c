@@ -218,8 +218,13 @@ START_TEST(help_has_examples)
         for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
             memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
         char usage[CMD_USAGE_MAX];
-        ck_assert_msg(strstr(t, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
+        char *one = strdup(t); /* a usage wider than the text wraps, indented by 4 */
+        ck_assert_ptr_nonnull(one);
+        for (char *q; (q = strstr(one, "\n    "));)
+            memmove(q + 1, q + 5, strlen(q + 5) + 1), *q = ' ';
+        ck_assert_msg(strstr(one, cmd_usage(*d, NULL, usage, sizeof usage)) != NULL,
                       "help %s: no usage", (*d)->name);
+        free(one);
         ck_assert_msg(strstr(t, "\nexamples:\n") != NULL, "help %s: no examples", (*d)->name);
         for (const char *const *e = (*d)->examples; *e; e++) {
             char ex[512];
