@@ -102,7 +102,14 @@ finish_bg
     notok "Ctrl-C during a sweep in a script: the sweep is cancelled, the script stops" "status $rc; $(cat "$TMPD/err" "$TMPD/out")"
 
 # Ctrl-C during a grid of two parameters (a sweep per row) and its contour plot in a
-# script: cancelled within 0.5 s, the script stops
+# script: cancelled within 0.5 s, the script stops. The time runs to the process's end: an
+# AddressSanitizer build's leak scan at exit is not the cancellation, and on a loaded
+# machine it took the time past the bound, so it is off here (the sweep's cancellation
+# above is leak-checked, as every other test of that build is)
+asan_saved=${ASAN_OPTIONS-}
+if grep -q __asan_init "$SPLANE" 2>/dev/null; then
+    export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+fi
 for grid in "sweep Nr -0.1 -3 600 Lp -0.5 -2 600 of lat dutch_roll zeta" \
     "plot contour Nr -0.1 -3 600 Lp -0.5 -2 600 lat dutch_roll zeta out/c.png"; do
     fresh
@@ -119,6 +126,7 @@ for grid in "sweep Nr -0.1 -3 600 Lp -0.5 -2 600 of lat dutch_roll zeta" \
         ok "Ctrl-C during a grid's $cmd in a script: cancelled within 0.5 s ($ms ms), the script stops" ||
         notok "Ctrl-C during a grid's $cmd in a script: cancelled within 0.5 s, the script stops" "status $rc, $ms ms; $(cat "$TMPD/err")"
 done
+if [ -n "$asan_saved" ]; then export ASAN_OPTIONS="$asan_saved"; else unset ASAN_OPTIONS; fi
 
 # ---- SIGTERM and SIGHUP in a script: save, record, plot ---------------------------------
 for sig in TERM HUP; do
