@@ -408,11 +408,16 @@ int cmd_args_parse(const char *tpl, const struct session *s, int argc, char *con
                 minw = fmin;
             if (maxw >= 0)
                 maxw = fmax < 0 ? -1 : fmax > maxw ? fmax : maxw;
+            /* a word an optional literal spells (-f, tmax, with) is not a kind's; one a
+             * required literal spells may be ('show model model', 'export csv csv ...'):
+             * the form places the required literal itself */
             for (int w = 0; w < argc; w++) {
                 m.reserved[w] = 0;
                 for (int i = 0; i < f->ntok; i++)
-                    if (!f->tok[i].kind && cmd_arg_literal(f->tok[i].text, argv[w]))
-                        m.reserved[w] = known[w] = 1;
+                    if (!f->tok[i].kind && cmd_arg_literal(f->tok[i].text, argv[w])) {
+                        known[w] = 1;
+                        m.reserved[w] |= (unsigned char)f->tok[i].opt;
+                    }
             }
             a->n = 0;
             if (m_at(&m, 0, 0, 0, (struct cmd_kctx){-1, -1})) {

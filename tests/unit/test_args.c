@@ -261,6 +261,13 @@ START_TEST(parser_kinds)
     ck_assert_str_eq(args_str(&a, "COMMAND"), "load");
     ck_assert_str_eq(args_nth(&a, "TEXT", 0), "-f");
     ck_assert(!args_has(&a, "-f"));
+    /* a word a required literal spells may be a kind's: a FILE named csv, a model named
+     * model */
+    ck_assert_int_eq(parse("[-f] csv FILE COMMAND [TEXT...]", NULL, "csv csv modes lat", &a,
+                           &err), 0);
+    ck_assert_str_eq(args_str(&a, "FILE"), "csv");
+    ck_assert_int_eq(parse("model MODEL", NULL, "model model", &a, &err), 0);
+    ck_assert_str_eq(args_str(&a, "MODEL"), "model");
     /* choices: the word given */
     ck_assert_int_eq(parse("step|impulse MODEL", NULL, "impulse lat", &a, &err), 0);
     ck_assert_str_eq(args_str(&a, "step|impulse"), "impulse");
