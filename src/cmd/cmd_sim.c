@@ -403,6 +403,25 @@ static const char *sim_text_unit(const struct model *mo, const char *name, int u
     return mo->time_unit_s > 0 ? "U0" : u;
 }
 
+/* The response's arrays for JSON: "t", each state's "states" (SI: rad, rad/s, as
+ * "units" says for every state); empty lists unless bulk (text needs none of them). */
+static void series_arrays(struct res *res, const struct model *mo, const struct sim_result *r,
+                          int us, int bulk)
+{
+    struct res *t = res_add(res, "t", NULL, RES_F_JSON, res_list());
+    for (int i = 0; i < r->npts && bulk; i++)
+        res_push(t, res_num(r->t[i], 6));
+    struct res *st = res_add(res, "states", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r->n; j++) {
+        struct res *a = res_add(st, mo->state[j], NULL, 0, res_list());
+        for (int i = 0; i < r->npts && bulk; i++)
+            res_push(a, res_num(r->x[(size_t)i * r->n + j], 6));
+    }
+    struct res *un = res_add(res, "units", NULL, RES_F_JSON, res_rec());
+    for (int j = 0; j < r->n; j++)
+        res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
+}
+
 /* SIM_FINAL_ZERO: a final value within this of the state's peak, relative, is the
  * integration's rounding of 0 (a rate that settles, -9e-14 deg/s after a 23 deg/s peak) and
  * is shown as 0, the same from any LAPACK build. */
@@ -471,19 +490,7 @@ int cmd_sim(struct cmd_ctx *c)
     res_add(res, "time_unit", NULL, RES_F_JSON, res_str(tu));
     if (prime)
         res_add(res, "time_unit_s", NULL, RES_F_JSON, res_num(mo->time_unit_s, 6));
-    struct res *t = res_add(res, "t", NULL, RES_F_JSON, res_list());
-    for (int i = 0; i < r.npts && bulk; i++)
-        res_push(t, res_num(r.t[i], 6));
-    struct res *st = res_add(res, "states", NULL, RES_F_JSON, res_rec());
-    for (int j = 0; j < r.n; j++) {
-        struct res *a = res_add(st, mo->state[j], NULL, 0, res_list());
-        for (int i = 0; i < r.npts && bulk; i++)
-            res_push(a, res_num(r.x[(size_t)i * r.n + j], 6));
-    }
-    /* JSON stays SI (rad, rad/s) and says so for every state */
-    struct res *un = res_add(res, "units", NULL, RES_F_JSON, res_rec());
-    for (int j = 0; j < r.n; j++)
-        res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
+    series_arrays(res, mo, &r, us, bulk);
     char d[256], b[40];
     describe(&sp, tu, vehicle_get(c->s->veh, P_UNITS) == VU_US, d, sizeof d);
     if (res) {
@@ -745,18 +752,7 @@ static int sim_nonlinear(struct cmd_ctx *c)
     res_add(tj, "theta_deg", NULL, 0, res_num(nc.tr.theta * 180 / M_PI, 6));
     res_add(tj, "dE_deg", NULL, 0, res_num(nc.tr.u[RB_DE] * 180 / M_PI, 6));
     res_add(tj, nc.rm.engine ? "throttle" : "thrust", NULL, 0, res_num(nc.tr.u[RB_DT], 6));
-    struct res *t = res_add(res, "t", NULL, RES_F_JSON, res_list());
-    for (int i = 0; i < r.npts && bulk; i++)
-        res_push(t, res_num(r.t[i], 6));
-    struct res *st = res_add(res, "states", NULL, RES_F_JSON, res_rec());
-    for (int j = 0; j < r.n; j++) {
-        struct res *a = res_add(st, mo->state[j], NULL, 0, res_list());
-        for (int i = 0; i < r.npts && bulk; i++)
-            res_push(a, res_num(r.x[(size_t)i * r.n + j], 6));
-    }
-    struct res *un = res_add(res, "units", NULL, RES_F_JSON, res_rec());
-    for (int j = 0; j < r.n; j++)
-        res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
+    series_arrays(res, mo, &r, us, bulk);
     char d[256], b[3][40];
     describe(sp, "s", vehicle_get(c->s->veh, P_UNITS) == VU_US, d, sizeof d);
     if (res) {
