@@ -422,6 +422,16 @@ static void series_arrays(struct res *res, const struct model *mo, const struct 
         res_add(un, mo->state[j], NULL, 0, res_str(sim_unit(mo, mo->state[j], us)));
 }
 
+/* The peaks table's columns: state, unit, peak, its time (in s', prime), final value. */
+static void peaks_cols(struct res *pk, int prime)
+{
+    res_col(pk, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
+    res_col(pk, "peak", NULL, "peak", NULL, RES_C_NUM, 5, 0, 0);
+    res_col(pk, "t_peak", NULL, prime ? "t_peak s'" : "t_peak s", NULL, RES_C_NUM, 5, 1, 0);
+    res_col(pk, "final", NULL, "final", NULL, RES_C_NUM, 5, 0, 0);
+}
+
 /* SIM_FINAL_ZERO: a final value within this of the state's peak, relative, is the
  * integration's rounding of 0 (a rate that settles, -9e-14 deg/s after a 23 deg/s peak) and
  * is shown as 0, the same from any LAPACK build. */
@@ -508,11 +518,7 @@ int cmd_sim(struct cmd_ctx *c)
         sim_free(&r);
         return cmd_fail(c, "out of memory");
     }
-    res_col(pk, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
-    res_col(pk, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
-    res_col(pk, "peak", NULL, "peak", NULL, RES_C_NUM, 5, 0, 0);
-    res_col(pk, "t_peak", NULL, prime ? "t_peak s'" : "t_peak s", NULL, RES_C_NUM, 5, 1, 0);
-    res_col(pk, "final", NULL, "final", NULL, RES_C_NUM, 5, 0, 0);
+    peaks_cols(pk, prime);
     res_col(se, "t", NULL, "t", tu, RES_C_NUM, 6, 0, 0);
     double *scale = malloc(sizeof *scale * (size_t)(r.n ? r.n : 1));
     if (!scale && res)
@@ -784,11 +790,7 @@ static int sim_nonlinear(struct cmd_ctx *c)
         sim_free(&r);
         return cmd_fail(c, "out of memory");
     }
-    res_col(pk, "state", NULL, "state", NULL, RES_C_STR, 0, 0, 0);
-    res_col(pk, "unit", NULL, "unit", NULL, RES_C_STR, 0, 0, 0);
-    res_col(pk, "peak", NULL, "peak", NULL, RES_C_NUM, 5, 0, 0);
-    res_col(pk, "t_peak", NULL, "t_peak s", NULL, RES_C_NUM, 5, 1, 0);
-    res_col(pk, "final", NULL, "final", NULL, RES_C_NUM, 5, 0, 0);
+    peaks_cols(pk, 0);
     res_col(se, "t", NULL, "t", "s", RES_C_NUM, 6, 0, 0);
     double scale[MODEL_MAX_N];
     for (int j = 0; j < r.n; j++) {

@@ -13,6 +13,7 @@
 #include "cmd/complete.h"
 #include "cmd/session.h"
 #include "io/numparse.h"
+#define TESTUTIL_CMD
 #include "testutil.h"
 
 #include <string.h>
@@ -29,23 +30,13 @@ static int is_legacy(const char *name)
     return 0;
 }
 
-/* Runs line in s; *text gets stdout and stderr (allocated). Returns the status. */
-static int run(struct session *s, const char *line, char **text)
-{
-    struct out o;
-    struct out_buffer b;
-    out_init_buffer(&o, &b, 0);
-    int rc = cmd_exec_line(s, line, "test:1", &o);
-    *text = b.data ? b.data : strdup("");
-    return rc;
-}
 
 static struct session *load(const char *file)
 {
     struct session *s = session_new();
     char line[1200], *t;
     snprintf(line, sizeof line, "load %s", srcpath(file));
-    ck_assert_int_eq(run(s, line, &t), 0);
+    ck_assert_int_eq(run_line(s, line, &t), 0);
     free(t);
     return s;
 }
@@ -111,20 +102,20 @@ START_TEST(usage_from_template)
          * no "too many") */
         char line[300], *t;
         snprintf(line, sizeof line, "help %s", d->name);
-        ck_assert_int_eq(run(s, line, &t), 0);
+        ck_assert_int_eq(run_line(s, line, &t), 0);
         for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
             memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
         ck_assert_msg(strstr(t, got) != NULL, "help %s: no '%s'", d->name, got);
         free(t);
     }
     char *t;
-    ck_assert_int_eq(run(s, "eig lat dr", &t), 1);
+    ck_assert_int_eq(run_line(s, "eig lat dr", &t), 1);
     ck_assert_str_eq(t, "test:1: eig: too many arguments (usage: eig MODEL)\n");
     free(t);
-    ck_assert_int_eq(run(s, "show model", &t), 1);
+    ck_assert_int_eq(run_line(s, "show model", &t), 1);
     ck_assert_str_eq(t, "test:1: show: missing argument (usage: show model MODEL)\n");
     free(t);
-    ck_assert_int_eq(run(s, "show", &t), 1);
+    ck_assert_int_eq(run_line(s, "show", &t), 1);
     ck_assert_str_eq(t, "test:1: show: missing argument (usage: show "
                         "derivatives|model MODEL|vehicle)\n");
     free(t);
@@ -365,23 +356,23 @@ START_TEST(parser_count)
     ck_assert_ptr_null(args_str(&a, "N"));
     ck_assert_str_eq(args_str(&a, "MODEL"), "lat");
     char *t;
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 nosuch", &t), 1);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 nosuch", &t), 1);
     ck_assert_ptr_nonnull(strstr(t, "sweep: unknown model 'nosuch'"));
     free(t);
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 3x lat", &t), 1);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 3x lat", &t), 1);
     ck_assert_ptr_nonnull(strstr(t, "sweep: bad number of points '3x'"));
     free(t);
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 5 lat", &t), 0);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 5 lat", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, ", 5 points"));
     free(t);
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 Lp -1 -3 5 log of lat dutch_roll zeta", &t), 0);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 Lp -1 -3 5 log of lat dutch_roll zeta", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "Nr from -1 1/s to -2 1/s (21) and Lp from"));
     ck_assert_ptr_nonnull(strstr(t, "to -3 1/s (5)"));
     free(t);
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 of lat dutch_roll zeta", &t), 0);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 4 Lp 1 -3 of lat dutch_roll zeta", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "(4) and Lp"));
     free(t);
-    ck_assert_int_eq(run(s, "sweep Nr -1 -2 4 Lp 1 -3 log of lat dutch_roll zeta", &t), 1);
+    ck_assert_int_eq(run_line(s, "sweep Nr -1 -2 4 Lp 1 -3 log of lat dutch_roll zeta", &t), 1);
     ck_assert_ptr_nonnull(strstr(t, "log spacing of Lp needs"));
     free(t);
     session_free(s);
@@ -426,14 +417,14 @@ START_TEST(sub_commands)
     cmd_complete_free(c);
     /* and the executor: prefix, flags before it, its words after */
     char *t;
-    ck_assert_int_eq(run(s, "show veh", &t), 0);
+    ck_assert_int_eq(run_line(s, "show veh", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "vehicle bizjet"));
     free(t);
-    ck_assert_int_eq(run(s, "export xml a.xml modes", &t), 1);
+    ck_assert_int_eq(run_line(s, "export xml a.xml modes", &t), 1);
     ck_assert_str_eq(t, "test:1: export: unknown format 'xml' (usage: export [-f] csv|json FILE "
                         "COMMAND [TEXT...])\n");
     free(t);
-    ck_assert_int_eq(run(s, "export -f csv", &t), 1);
+    ck_assert_int_eq(run_line(s, "export -f csv", &t), 1);
     ck_assert_str_eq(t, "test:1: export: missing argument (usage: export [-f] csv FILE COMMAND "
                         "[TEXT...])\n");
     free(t);
@@ -452,28 +443,28 @@ START_TEST(sim_subs)
     ck_assert_str_eq(cmd_find_sub(sim, "n", &err)->name, "nonlinear");
     struct session *s = load("vehicles/bizjet.veh");
     char *t;
-    ck_assert_int_eq(run(s, "sim impulse dr dR tmax 2", &t), 0);
+    ck_assert_int_eq(run_line(s, "sim impulse dr dR tmax 2", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "impulse response of dr, dR impulse"));
     free(t);
-    ck_assert_int_eq(run(s, "sim step dr dR 2deg tmax 2 dt 0.5", &t), 0);
+    ck_assert_int_eq(run_line(s, "sim step dr dR 2deg tmax 2 dt 0.5", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "step response of dr, dR step 2 deg; t = 0 to 2 s, dt = "
                                     "0.5 s (5 points)"));
     free(t);
-    ck_assert_int_eq(run(s, "sim sideways lat", &t), 1);
+    ck_assert_int_eq(run_line(s, "sim sideways lat", &t), 1);
     ck_assert_ptr_nonnull(strstr(t, "test:1: sim: unknown response 'sideways' (usage: sim "
                                     "initial|step|impulse|doublet|nonlinear ARGS...)"));
     free(t);
-    ck_assert_int_eq(run(s, "sim doublet lat dA 2deg", &t), 1);
+    ck_assert_int_eq(run_line(s, "sim doublet lat dA 2deg", &t), 1);
     ck_assert_str_eq(t, "test:1: sim: missing argument (usage: sim doublet MODEL INPUT "
                         "AMPLITUDE WIDTH [tmax T] [dt DT])\n");
     free(t);
     session_free(s);
     s = load("tests/data/coef6.veh");
-    ck_assert_int_eq(run(s, "sim nonlinear initial lon", &t), 1);
+    ck_assert_int_eq(run_line(s, "sim nonlinear initial lon", &t), 1);
     ck_assert_ptr_nonnull(strstr(t, "test:1: sim: missing STATE=VALUE after lon (usage: sim "
                                     "nonlinear initial [AXIS] STATE=VALUE..."));
     free(t);
-    ck_assert_int_eq(run(s, "sim nonlinear impulse lat dA 1deg tmax 1 dt 0.5", &t), 0);
+    ck_assert_int_eq(run_line(s, "sim nonlinear impulse lat dA 1deg tmax 1 dt 0.5", &t), 0);
     ck_assert_ptr_nonnull(strstr(t, "nonlinear impulse response (lat axis)"));
     free(t);
     session_free(s);
@@ -485,12 +476,12 @@ START_TEST(shape_words)
 {
     struct session *s = load("vehicles/bizjet.veh");
     char *t, *u;
-    ck_assert_int_eq(run(s, "shape lat dutch_roll norm phi", &t), 0);
-    ck_assert_int_eq(run(s, "shape lat norm phi dutch_roll", &u), 0);
+    ck_assert_int_eq(run_line(s, "shape lat dutch_roll norm phi", &t), 0);
+    ck_assert_int_eq(run_line(s, "shape lat norm phi dutch_roll", &u), 0);
     ck_assert_str_eq(t, u);
     free(t);
     free(u);
-    ck_assert_int_eq(run(s, "shape lat norm", &t), 1);
+    ck_assert_int_eq(run_line(s, "shape lat norm", &t), 1);
     ck_assert_str_eq(t, "test:1: shape: missing STATE after norm (usage: shape MODEL [MODE] "
                         "[norm STATE])\n");
     free(t);
@@ -505,14 +496,14 @@ START_TEST(linearized_named)
 {
     struct session *s = load("vehicles/f16.veh");
     char *t;
-    ck_assert_int_eq(run(s, "echo full12; modes lon; show model lon", &t), 0);
+    ck_assert_int_eq(run_line(s, "echo full12; modes lon; show model lon", &t), 0);
     free(t);
     ck_assert_int_eq(s->lin_named, 0);
-    ck_assert_int_eq(run(s, "modes lon6", &t), 0);
+    ck_assert_int_eq(run_line(s, "modes lon6", &t), 0);
     free(t);
     ck_assert_int_eq(s->lin_named, 1);
     s->lin_named = 0;
-    ck_assert_int_eq(run(s, "show model full12", &t), 0);
+    ck_assert_int_eq(run_line(s, "show model full12", &t), 0);
     free(t);
     ck_assert_int_eq(s->lin_named, 1);
     session_free(s);

@@ -7,27 +7,18 @@
 #include "cmd/complete.h"
 #include "cmd/options.h"
 #include "cmd/session.h"
+#define TESTUTIL_CMD
 #include "testutil.h"
 
 #include <string.h>
 
-/* Runs line in s; *text gets stdout and stderr (allocated). Returns the status. */
-static int run(struct session *s, const char *line, char **text)
-{
-    struct out o;
-    struct out_buffer b;
-    out_init_buffer(&o, &b, 0);
-    int rc = cmd_exec_line(s, line, "test:1", &o);
-    *text = b.data ? b.data : strdup("");
-    return rc;
-}
 
 static struct session *bizjet(void)
 {
     struct session *s = session_new();
     char line[1200], *t;
     snprintf(line, sizeof line, "load %s", srcpath("vehicles/bizjet.veh"));
-    ck_assert_int_eq(run(s, line, &t), 0);
+    ck_assert_int_eq(run_line(s, line, &t), 0);
     free(t);
     return s;
 }
@@ -214,7 +205,7 @@ START_TEST(help_has_examples)
         ck_assert_msg((*d)->examples && (*d)->examples[0], "%s: no example", (*d)->name);
         char line[256], *t;
         snprintf(line, sizeof line, "help %s", (*d)->name);
-        ck_assert_int_eq(run(s, line, &t), 0);
+        ck_assert_int_eq(run_line(s, line, &t), 0);
         for (char *p; (p = strstr(t, "\n    "));) /* help's lines wrapped, joined again */
             memmove(p + 1, p + 5, strlen(p + 5) + 1), *p = ' ';
         char usage[CMD_USAGE_MAX];
@@ -272,7 +263,7 @@ START_TEST(vehicle_check_from_flag)
                 snprintf(line + l, sizeof line - l, " %.*s%s", (int)strcspn(t[i].text, "|"),
                          ki >= 0 ? kinds[ki].sample : t[i].text, t[i].eq ? "=1" : "");
             }
-            ck_assert_int_eq(run(s, line, &out), 1);
+            ck_assert_int_eq(run_line(s, line, &out), 1);
             ck_assert_msg(strstr(out, "no vehicle loaded (use 'load FILE')") != NULL, "%s: %s",
                           line, out);
             free(out);
@@ -280,7 +271,7 @@ START_TEST(vehicle_check_from_flag)
         }
     }
     char *out;
-    ck_assert_int_eq(run(s, "set plot.size 800x600", &out), 0);
+    ck_assert_int_eq(run_line(s, "set plot.size 800x600", &out), 0);
     free(out);
     ck_assert_int_eq(s->plot_width, 800);
     session_free(s);
@@ -300,17 +291,17 @@ START_TEST(options_table)
         ck_assert(cmd_option_named(o->name));
     }
     char *out;
-    ck_assert_int_eq(run(s, "set plot.dryrun on; set plot.size 640x480", &out), 0);
+    ck_assert_int_eq(run_line(s, "set plot.dryrun on; set plot.size 640x480", &out), 0);
     free(out);
     char v[64];
     cmd_option_find("plot.size")->get(s, v, sizeof v);
     ck_assert_str_eq(v, "640x480");
     cmd_option_find("plot.dryrun")->get(s, v, sizeof v);
     ck_assert_str_eq(v, "on");
-    ck_assert_int_eq(run(s, "set plot.sise 1x1", &out), 1);
+    ck_assert_int_eq(run_line(s, "set plot.sise 1x1", &out), 1);
     ck_assert(strstr(out, "unknown option 'plot.sise'; did you mean 'plot.size'?") != NULL);
     free(out);
-    ck_assert_int_eq(run(s, "set plot.size 50x50", &out), 1);
+    ck_assert_int_eq(run_line(s, "set plot.size 50x50", &out), 1);
     ck_assert(strstr(out, "100 to 10000") != NULL);
     free(out);
     cmd_option_find("plot.size")->get(s, v, sizeof v);

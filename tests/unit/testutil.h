@@ -60,6 +60,22 @@ static inline struct vehicle *load_veh(const char *rel, struct analysis *an)
 }
 #endif
 
+/* Runs line in s as the prompt would ("test:1" its location); *text gets stdout and stderr
+ * (allocated). Returns the status. Defined where the test includes cmd/cmd.h
+ * (TESTUTIL_CMD). */
+#ifdef TESTUTIL_CMD
+#include <string.h>
+static inline int run_line(struct session *s, const char *line, char **text)
+{
+    struct out o;
+    struct out_buffer b;
+    out_init_buffer(&o, &b, 0);
+    int rc = cmd_exec_line(s, line, "test:1", &o);
+    *text = b.data ? b.data : strdup("");
+    return rc;
+}
+#endif
+
 /* Runs the suite with TAP on stdout; exit status 0 when every test passed. */
 static inline int run_suite(Suite *s)
 {
