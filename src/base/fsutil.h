@@ -55,8 +55,9 @@ int fs_temp_beside(const char *path, char *buf, size_t len);
 /* Replaces path by text atomically: a temporary file in the same folder, fsync, rename, the
  * folder synced; an existing file keeps its permissions and, with keep_backup, stays as
  * path~ (refused when that name would not fit NAME_MAX). Checks rules 1-3 of
- * fs_check_target itself (the caller has checked 4 and 5 by its own policy). Messages read "cannot VERB 'path': ..." (verb: "save to", "write"). Returns
- * 0, or -1 with *err and path untouched. */
+ * fs_check_target itself (the caller has checked 4 and 5 by its own policy). Messages
+ * read "cannot VERB 'path': ..." (verb: "save to", "write"). Returns 0, or -1 with *err
+ * and path untouched. */
 int fs_replace(const char *path, const char *text, const char *verb, int keep_backup,
                char **err);
 
